@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(shipsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the physics tests integrate long passages.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings are errors in CI (CI=true in the environment) or when asked for.
+if(DEFINED ENV{CI})
+  set(_werror_default ON)
+else()
+  set(_werror_default OFF)
+endif()
+option(SHIPSIM_WERROR "Treat compiler warnings as errors" ${_werror_default})
+
+# Applies the project's warning set to one target.
+function(shipsim_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  if(SHIPSIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Double-precision Bullet: CMake's FindBullet picks the single-precision libraries.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim; render <- shipsim.
+add_subdirectory(hydro)
+add_subdirectory(assets)
+add_subdirectory(engine)
+add_subdirectory(render)
+add_subdirectory(scenes)
+add_subdirectory(engine/shipsim)
+add_subdirectory(tests)
+add_subdirectory(bench)

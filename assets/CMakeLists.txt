@@ -1,0 +1,1 @@
+# The assets library: filled in by its issue.

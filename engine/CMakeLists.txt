@@ -1,0 +1,1 @@
+# The engine library: filled in by its issue.

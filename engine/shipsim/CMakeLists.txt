@@ -1,0 +1,10 @@
+# The shipsim command: composes hydro, engine, scenes and render. Each subcommand is one cmd_*.cpp
+# compiled straight into the executable (so its self-registration is never dropped by the linker).
+add_executable(shipsim
+  main.cpp
+  command.cpp
+)
+target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
+shipsim_warnings(shipsim)
+# The executable lands at the top of the build folder: build/shipsim.
+set_target_properties(shipsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

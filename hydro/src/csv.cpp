@@ -1,0 +1,110 @@
+#include "hydro/csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace hydro {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+}  // namespace
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& source_name) {
+  CsvTable table;
+  table.source_name_ = source_name;
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find('\0') != std::string::npos) {
+      throw CsvError(source_name + ":" + std::to_string(line_number) + ": not a text CSV file (NUL byte)");
+    }
+    const std::string content = trim(line);
+    if (content.empty() || content[0] == '#') continue;
+    auto fields = split_fields(content);
+    if (!have_header) {
+      for (const auto& name : fields) {
+        if (name.empty()) {
+          throw CsvError(source_name + ":" + std::to_string(line_number) +
+                         ": empty column name in the header");
+        }
+      }
+      table.columns_ = std::move(fields);
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != table.columns_.size()) {
+      throw CsvError(source_name + ":" + std::to_string(line_number) + ": expected " +
+                     std::to_string(table.columns_.size()) + " fields (as the header), got " +
+                     std::to_string(fields.size()));
+    }
+    table.rows_.push_back(std::move(fields));
+    table.row_lines_.push_back(line_number);
+  }
+  if (!have_header) throw CsvError(source_name + ": no header line (the file is empty or all comments)");
+  return table;
+}
+
+CsvTable CsvTable::read_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw CsvError(path + ": cannot open file");
+  std::ostringstream buffer;
+  buffer << file.rdbuf();
+  return parse(buffer.str(), path);
+}
+
+std::optional<std::size_t> CsvTable::find_column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i] == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::size_t CsvTable::require_column(const std::string& name) const {
+  if (auto index = find_column(name)) return *index;
+  std::string have;
+  for (const auto& c : columns_) have += (have.empty() ? "" : ", ") + c;
+  throw CsvError(source_name_ + ": missing column '" + name + "' (columns present: " + have + ")");
+}
+
+const std::string& CsvTable::cell(std::size_t row, std::size_t column) const {
+  return rows_.at(row).at(column);
+}
+
+double CsvTable::number(std::size_t row, std::size_t column) const {
+  const std::string& text = cell(row, column);
+  const auto where = [&] {
+    return source_name_ + ":" + std::to_string(line_of(row)) + ": column '" + columns_.at(column) + "'";
+  };
+  if (text.empty()) throw CsvError(where() + ": expected a number, got an empty cell");
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE) {
+    throw CsvError(where() + ": expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) throw CsvError(where() + ": expected a finite number, got '" + text + "'");
+  return value;
+}
+
+}  // namespace hydro

@@ -1,0 +1,1 @@
+# The render library: filled in by its issue.

@@ -1,0 +1,1 @@
+# The scenes library: filled in by its issue.
