@@ -1,0 +1,204 @@
+#pragma once
+// Every settings struct of the engine, with its defaults in the declaration and the unit in each name.
+// SI inside (m, s, kg, N, rad); degrees and knots exist only at the scene/CLI edge (MODELS.md section 1).
+// Frame: earth x along the canal, y to starboard of the canal axis, z DOWN (water z = 0, bed z = +h);
+// body x forward, y starboard, z down, origin at G. Rudder delta > 0 turns the bow to starboard.
+//
+// These structs are plain data: the scenes helper fills them from YAML. Validation happens when a Simulation
+// (or a ShipModel) is built from them: it throws engine::ConfigError naming the field and the expected range.
+
+#include <stdexcept>
+#include <string>
+
+#include "engine/canal.hpp"
+#include "engine/controllers.hpp"
+#include "engine/rudder.hpp"
+#include "hydro/derivatives.hpp"
+#include "hydro/units.hpp"
+
+namespace engine {
+
+// Thrown by every validating constructor for an invalid configuration. what() names the field
+// (e.g. "ship.L_m") and the expected value.
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Ship
+// ---------------------------------------------------------------------------------------------------------
+
+// Which manoeuvring model drives sway and yaw.
+enum class HydroModelKind {
+  kLinearDerivatives,  // Matsumura's linear sway-yaw model (MODELS.md section 4) with a derivative set
+  kNomoto,             // first-order Nomoto T r' + r = K delta, sway from the pivot point v = -l_p r
+};
+
+// Where the linear derivatives come from (kLinearDerivatives, and kNomoto with kFromDerivatives).
+enum class DerivativeSource {
+  kMatsumuraBuiltin,  // Matsumura 1977 table 3-1 (hydro::matsumura_tanker()), project rudder sign
+  kGiven,             // HydroModelConfig::derivatives (prime system, project rudder sign)
+};
+
+// Where the Nomoto indices come from (kNomoto).
+enum class NomotoSource {
+  kGivenKT,          // nomoto_K_per_s and nomoto_T_s as given (SI, at the initial speed)
+  kFromDerivatives,  // K and first-order T = T1 + T2 - T3 from the derivative set (hydro::nomoto_indices)
+  kFromMotoraKn,     // k_n from Motora eq. 11 (rudder area, lever, kappa_z), T = nomoto_T_s, K = k_n T
+};
+
+// How the surge velocity evolves (the sway-yaw model itself has no surge equation).
+enum class SurgeModel {
+  kMatsumuraXZero,  // X = 0: u' = r v (Matsumura 1977 eq. 10); the reference integrator's choice
+  kHoldSpeed,       // an ideal propulsion controller holds u at the initial speed (u' = 0)
+};
+
+// Roll radius of gyration: given or estimated (hydro/kappa.hpp). kappa includes the added roll inertia.
+enum class RollGyradiusSource {
+  kGiven,          // RollConfig::gyradius_m
+  kImo,            // IMO A.562: kappa/B = 0.373 + 0.023 B/d - 0.00043 L
+  kNasuPassenger,  // Nasu (4-2): (kappa/B)^2 = 0.141 + 0.0164 B/d - 0.0004 L
+};
+
+// Squat formula (hydro/squat.hpp) applied as a heave and trim offset of the floating equilibrium.
+enum class SquatFormula {
+  kNone,
+  kIcorels,  // ICORELS / Huuska, midship sinkage and trim (default)
+  kBarrass,  // Barrass, bodily sinkage, no trim
+};
+
+// Which part of the wall table drives the bank effect (hydro::WallForceMode).
+enum class WallForceTable {
+  kBeta0Row,       // C(y, 0): the paper's trajectory runs (default)
+  kWallIncrement,  // C(y, beta) - C(0, beta)
+};
+
+// The manoeuvring model and its data.
+struct HydroModelConfig {
+  HydroModelKind kind = HydroModelKind::kLinearDerivatives;
+  DerivativeSource derivative_source = DerivativeSource::kMatsumuraBuiltin;
+  hydro::PrimeDerivatives derivatives;  // used when derivative_source == kGiven (prime, project rudder sign)
+  SurgeModel surge = SurgeModel::kMatsumuraXZero;
+
+  // Nomoto mode.
+  NomotoSource nomoto_source = NomotoSource::kGivenKT;
+  double nomoto_K_per_s = 0;  // K (1/s), steady yaw rate per rad of rudder at the initial speed
+  double nomoto_T_s = 0;      // T (s)
+  double motora_normal_force_slope_per_rad = 2.05;  // C_n/delta behind the hull (Motora's value), 1/rad
+  double motora_yaw_gyradius_over_L = 1.0 / 3.0;    // kappa_z/L including added inertia (Motora's value)
+  double pivot_point_forward_of_G_over_L = 0.4;  // l_p/L in v = -l_p r (Motora: 0.4..0.45 in a steady turn)
+
+  // Bank (side-wall) effect from the canal geometry query.
+  bool wall_effect = true;
+  WallForceTable wall_table = WallForceTable::kBeta0Row;
+  bool wall_width_correction = true;  // Schoenherr a_n / a_4.8 at the local b/B
+  bool wall_depth_correction = true;  // alpha(h/d) / alpha(7.9) at the local h/d
+};
+
+// The rudder's geometry (its actuator limits are engine::RudderConfig, engine/rudder.hpp).
+struct RudderGeometry {
+  double area_m2 = 0;               // A_R (m^2); <= 0 = L d / 60 (a common merchant-ship ratio)
+  double x_from_G_m = 0;            // centre of pressure, body x (m, negative aft); 0 = -L/2 (the stern)
+  double height_above_keel_m = -1;  // centre of pressure above the baseline (m); < 0 = 0.4 d
+};
+
+// Roll (MODELS.md section 3).
+struct RollConfig {
+  bool enabled = true;  // false: roll locked at 0 (angular factor)
+  RollGyradiusSource gyradius_source = RollGyradiusSource::kImo;
+  double gyradius_m = 0;                             // kappa (m), used when gyradius_source == kGiven
+  double damping_ratio = 0.05;                       // linear roll damping, fraction of critical (-)
+  double quadratic_damping_N_m_s2 = 0;               // K = -b2 |p| p (N m s^2/rad^2)
+  double hull_force_height_above_keel_over_d = 0.5;  // where the hull's lateral force acts, / d (half draft)
+};
+
+// Heave and pitch: hydrostatic restoring and linear damping about the floating equilibrium (draft, trim).
+struct VerticalConfig {
+  bool enabled = true;                     // false: heave and pitch locked (linear/angular factors 0)
+  double heave_added_mass_ratio = 1.0;     // a33 / M (-); a flat-bottomed hull carries about its own mass
+  double heave_damping_ratio = 0.5;        // fraction of critical (-)
+  double pitch_added_inertia_ratio = 1.0;  // a55 / I_yy (-)
+  double pitch_damping_ratio = 0.5;        // fraction of critical (-)
+  SquatFormula squat = SquatFormula::kIcorels;
+};
+
+// Main particulars and loading condition. The mass is the displacement rho Cb L B d.
+struct ShipConfig {
+  std::string name = "matsumura_tanker";
+  double L_m = 300.0;                 // length between perpendiculars (m)
+  double B_m = 50.0;                  // moulded breadth (m)
+  double d_m = 19.0;                  // draft (m), even keel
+  double D_m = 25.0;                  // moulded depth (m)
+  double Cb = 0.80;                   // block coefficient (-) (Matsumura's tanker: not printed; 0.80 assumed)
+  double Cw = 0.88;                   // waterplane coefficient (-)
+  double Cm = 0.99;                   // midship-section coefficient (-)
+  double GM_m = 5.0;                  // transverse metacentric height (m)
+  double KG_m = 13.0;                 // centre of gravity above the keel (m)
+  double yaw_gyradius_over_L = 0.25;  // rigid-body kappa_z / L (-), without added inertia
+  double pitch_gyradius_over_L = 0.25;  // rigid-body kappa_y / L (-), without added inertia
+  HydroModelConfig hydro;
+  RudderGeometry rudder;
+  RudderConfig rudder_actuator;  // max angle and rate (engine/rudder.hpp)
+  RollConfig roll;
+  VerticalConfig vertical;
+  double friction = 0.3;     // Coulomb friction of the hull against banks and bed (-)
+  double restitution = 0.0;  // (-)
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Initial state, run, recorder
+// ---------------------------------------------------------------------------------------------------------
+
+struct InitialState {
+  double station_m = 0;    // along the canal axis (m) from its start
+  double offset_m = 0;     // lateral offset of G from the canal axis (m, starboard +)
+  double heading_rad = 0;  // relative to the canal axis at the station (rad, bow to starboard +)
+  double speed_m_s = hydro::knots_to_m_s(8.0);  // u (m/s)
+  double sway_m_s = 0;                          // v (m/s)
+  double yaw_rate_rad_s = 0;                    // r (rad/s)
+  double roll_rad = 0;                          // phi (rad, starboard down +)
+  double heave_offset_m = 0;  // G below its floating equilibrium (m, + down; -0.5 = released 0.5 m high)
+  double pitch_rad = 0;       // theta relative to the floating trim (rad, bow up +)
+  double rudder_rad = 0;      // delta at t = 0 (rad)
+};
+
+// When a run stops (the first that fires; RunResult::stop_reason says which).
+struct StopConditions {
+  bool at_limit_line = true;                           // |y| > b/2 - B (Matsumura's limit line)
+  double max_yaw_rate_rad_s = hydro::deg_to_rad(6.0);  // |r| above this stops (paper: 6 deg/s); <= 0 = off
+  double max_distance_m = 0;  // distance along the canal from the start (m); <= 0 = off
+  bool on_collision = false;  // first hull-bank contact
+  bool on_grounding = false;  // first hull-bed contact
+  bool at_canal_end = true;   // the station passes the canal's end
+};
+
+struct RunConfig {
+  double duration_s = 1200.0;  // simulated time limit (s)
+  double time_step_s = 0.05;   // one Simulation::step (s)
+  int substeps = 5;            // Bullet substeps per step (each sees fresh hydro forces)
+  StopConditions stop;
+};
+
+struct RecorderConfig {
+  bool enabled = true;
+  double output_interval_s = 1.0;  // sample spacing (s); rounded to a whole number of steps, >= 1 step
+};
+
+struct EnvironmentConfig {
+  double water_density_kg_m3 = hydro::kSeaWaterDensity_kg_m3;
+  double gravity_m_s2 = hydro::kGravity_m_s2;
+};
+
+// Everything one run needs.
+struct ScenarioConfig {
+  ShipConfig ship;
+  InitialState initial;
+  CanalConfig canal;
+  ControlConfig control;
+  RunConfig run;
+  RecorderConfig recorder;
+  EnvironmentConfig environment;
+};
+
+}  // namespace engine
