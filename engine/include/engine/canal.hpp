@@ -1,0 +1,202 @@
+#pragma once
+// Canal geometry: cross-section (rectangular or trapezoidal, optional berm), centreline (straight segments
+// and circular arcs), the per-substep geometry query and the canal's triangle meshes.
+//
+// Frame (MODELS.md section 1): earth x along the canal (start -> end), y to starboard, z DOWN; the still
+// water surface is z = 0 and the bed is z = +depth_m. Headings are measured from earth +x towards +y
+// (positive = turned to starboard), so a heading psi has the unit tangent (cos psi, sin psi) and the
+// starboard normal (-sin psi, cos psi).
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "assets/mesh.hpp"
+
+namespace engine {
+
+// One piece of the canal centreline. Segments join tangentially: each starts at the end point and heading of
+// the previous one.
+struct CanalSegment {
+  enum class Kind { straight, arc };
+  Kind kind = Kind::straight;
+  double length_m = 0.0;  // straight only: length along the axis (m, > 0)
+  double radius_m = 0.0;  // arc only: radius of the axis (m, > the canal's outer half-extent, see validate())
+  double turn_rad =
+      0.0;  // arc only: signed change of heading (rad, + = turning to starboard, 0 < |turn| < 2 pi)
+
+  static CanalSegment straight(double length_m) { return {Kind::straight, length_m, 0.0, 0.0}; }
+  static CanalSegment arc(double radius_m, double turn_rad) { return {Kind::arc, 0.0, radius_m, turn_rad}; }
+  // Axis length of the segment (m).
+  double axis_length_m() const;
+};
+
+// Settings of a canal. Defaults: a straight rectangular canal of Matsumura's test proportions (b/B = 4.8 and
+// h/d = 7.9 for his 50 m beam, 19 m draft ship is b = 240 m, h = 150 m).
+struct CanalConfig {
+  // Axis length (m) of a straight canal, used when `segments` is empty. When `segments` is given, set
+  // length_m to 0 (or to the segments' total length; anything else is an error).
+  double length_m = 3000.0;
+  double depth_m = 150.0;     // still-water depth h, water surface to bed (m, > 0)
+  double width_m = 240.0;     // width b at the waterline, bank to bank (m, > 0)
+  double bank_slope = 0.0;    // horizontal run per unit depth of each bank (m/m, >= 0; 0 = vertical walls)
+  double berm_depth_m = 0.0;  // depth of the berm shelf below the water surface (m, 0 < . < depth_m)
+  double berm_width_m = 0.0;  // width of the berm shelf on each side (m, >= 0; 0 = no berm)
+  double freeboard_m = 5.0;   // height of the bank tops above the water surface (m, > 0)
+  double bank_top_width_m = 20.0;        // width of the flat bank top beyond the slope's upper edge (m, > 0)
+  double solid_thickness_m = 20.0;       // thickness of the bank and bed solids below the bed (m, > 0)
+  Eigen::Vector2d start_xy_m{0.0, 0.0};  // earth (x, y) of the axis start point (m)
+  double start_heading_rad = 0.0;        // axis heading at the start (rad, from earth +x towards +y)
+  std::vector<CanalSegment> segments;    // centreline pieces, start to end; empty = one straight of length_m
+};
+
+// Checks a configuration. Returns nullopt when valid, else one message naming the key, the value found and
+// what is expected (e.g. "canal.segments[2].radius_m = 100: must exceed the outer half-extent 145 m").
+std::optional<std::string> validate(const CanalConfig& config);
+
+// Where an earth point lies relative to the canal axis.
+struct CanalLocation {
+  double station_m = 0.0;         // arc length along the axis of the foot point (m; < 0 before the start)
+  double offset_m = 0.0;          // lateral offset from the axis (m, + = starboard of the axis)
+  double axis_heading_rad = 0.0;  // axis heading at the foot point (rad)
+  std::size_t segment = 0;        // index of the segment holding the foot point
+  bool before_start = false;  // the point projects before the start: the first segment is extended straight
+  bool beyond_end = false;    // the point projects past the end: the last segment is extended straight
+};
+
+// The local canal around one point, for a given depth z.
+struct CanalLocal {
+  CanalLocation location;
+  double depth_m = 0.0;                           // local still-water depth (m)
+  double port_half_width_waterline_m = 0.0;       // axis to the port bank at z = 0 (m)
+  double starboard_half_width_waterline_m = 0.0;  // axis to the starboard bank at z = 0 (m)
+  double port_half_width_at_depth_m = 0.0;        // axis to the port bank at the query depth (m)
+  double starboard_half_width_at_depth_m = 0.0;   // axis to the starboard bank at the query depth (m)
+};
+
+// Clearances of a hull, given as a small set of earth-frame points (corners of its midship section, bilge,
+// keel...). Distances are measured in the cross-section plane of each point; negative = the point is inside
+// the bank or bed.
+struct HullClearance {
+  double port_bank_m = 0.0;       // shortest distance from any hull point to the port bank surface (m)
+  double starboard_bank_m = 0.0;  // shortest distance from any hull point to the starboard bank surface (m)
+  double port_bank_lateral_m = 0.0;  // smallest horizontal gap to the port bank at each point's depth (m)
+  double starboard_bank_lateral_m =
+      0.0;                          // smallest horizontal gap to the starboard bank at each point's depth (m)
+  double bed_m = 0.0;               // smallest vertical gap from any hull point to the bed, depth - z (m)
+  std::size_t port_point = 0;       // index of the point giving port_bank_m
+  std::size_t starboard_point = 0;  // index of the point giving starboard_bank_m
+  std::size_t bed_point = 0;        // index of the point giving bed_m
+};
+
+// The eight corners of a box hull (length x beam, from the water surface down to the draft), earth frame (m),
+// for a ship whose G projects to (x, y) with heading psi; z from 0 (deck at the waterline) to draft_m (keel).
+std::array<Eigen::Vector3d, 8> box_hull_points(const Eigen::Vector2d& g_xy_m, double heading_rad,
+                                               double length_m, double beam_m, double draft_m);
+
+// The canal's three triangle meshes, earth frame (m). Each is a closed solid (watertight), triangles wound so
+// that the normals point out of the solid, i.e. into the water on the wetted faces.
+struct CanalMeshes {
+  assets::TriangleMesh port_bank;
+  assets::TriangleMesh starboard_bank;
+  assets::TriangleMesh bed;
+};
+
+// Resolution of the meshes and collision pieces along the axis.
+struct CanalMeshOptions {
+  double arc_max_angle_rad = 0.02;  // largest heading change per piece along an arc (rad, > 0)
+  double max_piece_length_m =
+      500.0;  // longest piece along a straight (m, > 0; the sections are also split here)
+};
+
+// A validated canal: the centreline, the cross-section and the queries. Immutable after construction; all
+// queries are const, allocation-free and thread-safe (the segment cache is the caller's `hint`).
+class CanalGeometry {
+ public:
+  // Throws std::invalid_argument with validate()'s message when the configuration is invalid.
+  explicit CanalGeometry(const CanalConfig& config);
+
+  const CanalConfig& config() const { return config_; }
+  // Total axis length from start to end (m).
+  double length_m() const { return length_m_; }
+  std::size_t segment_count() const { return segments_.size(); }
+  // Station (m) at which segment i starts.
+  double segment_start_station_m(std::size_t i) const { return segments_[i].station_m; }
+
+  // Axis point (earth x, y in m) and heading (rad) at a station; stations outside [0, length] extend
+  // straight.
+  Eigen::Vector2d axis_point_m(double station_m) const;
+  double axis_heading_rad(double station_m) const;
+  // Earth (x, y) of the point at a station and lateral offset (+ starboard) from the axis (m).
+  Eigen::Vector2d point_at_m(double station_m, double offset_m) const;
+
+  // Nearest-point projection of an earth point onto the axis: exact for straights and arcs, continuous across
+  // joints. `hint` is a segment index the caller keeps between calls (start with 0): it is tried first, then
+  // its neighbours, then all segments. Precondition: the canal does not come back within its own width of
+  // itself.
+  CanalLocation locate(const Eigen::Vector2d& p_xy_m, std::size_t& hint) const;
+  CanalLocation locate(const Eigen::Vector2d& p_xy_m) const;
+
+  // Local depth (m) at a station: constant along this canal.
+  double depth_m(double /*station_m*/) const { return config_.depth_m; }
+  // Half-width (m) of the free section at depth z (m, z down; 0 = waterline, depth_m = bed), axis to one
+  // bank, accounting for the bank slope and the berm: b/2 - slope z above the berm, b/2 - slope z -
+  // berm_width below it. Valid for -freeboard_m <= z <= depth_m (clamped outside).
+  double half_width_at_depth_m(double z_m) const;
+  // Half-width of the flat bed (m).
+  double bed_half_width_m() const { return half_width_at_depth_m(config_.depth_m); }
+
+  // The local canal at an earth point, with half-widths at depth z_m.
+  CanalLocal local(const Eigen::Vector2d& p_xy_m, double z_m, std::size_t& hint) const;
+
+  // Signed shortest distance (m) in the cross-section plane from (offset, z) to the starboard bank surface
+  // (negative inside the bank); the port bank is the mirror image (pass -offset).
+  double starboard_bank_distance_m(double offset_m, double z_m) const;
+
+  // Clearances of a hull given as earth-frame points (m). Requires at least one point.
+  HullClearance clearance(std::span<const Eigen::Vector3d> hull_points_m, std::size_t& hint) const;
+
+  // The canal's meshes (earth frame), see CanalMeshes.
+  CanalMeshes meshes(const CanalMeshOptions& options = {}) const;
+
+  // Cross-section outlines (lateral offset m, z m) of the solids, counter-clockwise in the (offset, z) plane,
+  // and their convex pieces (each a convex polygon; their union is the outline). Used by meshes() and the
+  // collision bodies.
+  struct Section {
+    std::vector<Eigen::Vector2d> outline;
+    std::vector<std::vector<Eigen::Vector2d>> convex_pieces;
+  };
+  Section starboard_bank_section() const;
+  Section port_bank_section() const;
+  Section bed_section() const;
+  // Stations (m) at which the meshes place cross-sections: segment joints plus subdivisions.
+  std::vector<double> mesh_stations_m(const CanalMeshOptions& options) const;
+
+ private:
+  struct Seg {
+    CanalSegment::Kind kind;
+    double station_m;          // station at the start (m)
+    double length_m;           // axis length (m)
+    Eigen::Vector2d start_m;   // start point (m)
+    double heading_rad;        // heading at the start (rad)
+    Eigen::Vector2d tangent;   // unit tangent at the start
+    Eigen::Vector2d normal;    // unit starboard normal at the start
+    double radius_m;           // arc radius (m)
+    double sign;               // arc: +1 starboard turn, -1 port turn
+    Eigen::Vector2d centre_m;  // arc centre (m)
+  };
+  // Projection onto segment i, unclamped along the segment: returns station and offset.
+  void project(std::size_t i, const Eigen::Vector2d& p, double& s_local, double& offset) const;
+  CanalLocation finish(std::size_t i, double s_local, double offset) const;
+
+  CanalConfig config_;
+  std::vector<Seg> segments_;
+  double length_m_ = 0.0;
+};
+
+}  // namespace engine

@@ -1,0 +1,203 @@
+#pragma once
+// Rudder controllers: plain classes (no Bullet) mapping the ship's state to a commanded rudder angle.
+// Sign (MODELS.md section 1): delta > 0 turns the bow to starboard; headings, yaw rate and offsets are + to
+// starboard. The command is what goes into the RudderActuator (rudder.hpp), which applies the angle and rate
+// limits.
+
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace engine {
+
+// What a controller sees at one control step. The engine fills every field; each controller reads what it
+// needs.
+struct ControlInput {
+  double time_s = 0.0;                // simulation time (s)
+  double heading_rad = 0.0;           // absolute heading psi (rad, earth frame, from +x towards +y)
+  double heading_rel_axis_rad = 0.0;  // psi - local canal axis heading (rad, wrapped to (-pi, pi])
+  double yaw_rate_rad_s = 0.0;        // r (rad/s, + bow to starboard)
+  double sway_velocity_m_s = 0.0;     // v (m/s, body frame, + starboard)
+  double surge_velocity_m_s = 0.0;    // u (m/s, body frame, + forward)
+  double lateral_offset_m = 0.0;      // G's offset from the canal axis (m, + starboard)
+  double track_displacement_m = 0.0;  // G's lateral displacement from the initial track (m, + starboard)
+  double wall_yaw_moment_N_m = 0.0;   // N_w, bank-induced yaw moment (N m, + bow to starboard; eq. 16)
+  double N_v_N_s = 0.0;               // N_v, dimensional (N m per m/s), this code's sign convention
+  double N_r_N_m_s = 0.0;             // N_r, dimensional (N m per rad/s)
+  double N_delta_N_m = 0.0;  // N_delta, dimensional (N m per rad; > 0 here: delta > 0 yaws to starboard)
+};
+
+enum class ControlMode {
+  fixed,           // constant rudder
+  scheduled,       // rudder from a time table
+  counter_rudder,  // Matsumura eq. 16: delta = -(N_v v + N_r r + N_w) / N_delta
+  bang_bang,       // Matsumura section 4-2, subroutine STEER
+  pid_heading,     // PID heading autopilot
+  los_track,       // line-of-sight track keeping on the canal axis or an offset track
+};
+
+// One row of a rudder schedule.
+struct SchedulePoint {
+  double time_s = 0.0;      // (s), strictly increasing along the table
+  double rudder_rad = 0.0;  // commanded angle from this time on (rad)
+};
+
+struct ScheduleConfig {
+  enum class Interpolation { step, linear };
+  // step: the angle of the last row with time <= t (0 before the first row); linear: interpolated between
+  // rows, held at the first/last row outside the table.
+  Interpolation interpolation = Interpolation::step;
+  std::vector<SchedulePoint> points;
+};
+
+struct BangBangConfig {
+  double rudder_rad = 35.0 * std::numbers::pi / 180.0;  // delta_s (rad, > 0): 7.5, 15 or 35 deg in the paper
+  double heading_threshold_rad =
+      1.0 * std::numbers::pi / 180.0;  // |psi_rel| >= this: oppose the heading (rad)
+  double displacement_threshold_m =
+      25.0;  // |track displacement| >= this: oppose it (m; B/2, 25 m for B = 50 m)
+};
+
+// PID on the heading error e = psi - psi_desired (rad): delta = -(kp e + ki integral(e) + kd r).
+// Derivative on the yaw rate (no derivative kick on setpoint steps). Anti-windup: the integral stops growing
+// while the output is saturated in the direction it would push, and is bounded by integral_limit_rad_s.
+struct PidConfig {
+  double kp = 1.0;                    // rudder per heading error (rad/rad)
+  double ki_1_s = 0.0;                // rudder per integrated heading error (rad/(rad s))
+  double kd_s = 10.0;                 // rudder per yaw rate (rad/(rad/s)) = s
+  double integral_limit_rad_s = 1.0;  // |integral(e)| bound (rad s)
+};
+
+struct PidHeadingConfig {
+  // true: hold heading_rel_axis_rad at setpoint_rad (follows a curved canal); false: hold the absolute
+  // heading.
+  bool relative_to_axis = true;
+  double setpoint_rad = 0.0;  // desired heading (rad)
+  PidConfig pid;
+};
+
+// Line of sight: cross-track error e = lateral_offset - track_offset (m); desired heading relative to the
+// axis psi_d = -atan(e / lookahead); then the PID above on heading_rel_axis - psi_d.
+struct LosConfig {
+  double lookahead_m = 600.0;   // lookahead distance Delta (m, > 0), typically 1.5-3 ship lengths
+  double track_offset_m = 0.0;  // offset of the track from the canal axis (m, + starboard)
+  PidConfig pid;
+};
+
+// The settings of the rudder controller (a tagged struct: `mode` picks which block is used).
+struct ControlConfig {
+  ControlMode mode = ControlMode::fixed;
+  double fixed_rudder_rad = 0.0;  // fixed mode (rad)
+  ScheduleConfig schedule;
+  BangBangConfig bang_bang;
+  PidHeadingConfig pid_heading;
+  LosConfig los;
+  // Every controller clamps its command to +-max_command_rad (rad); set it to the actuator's max angle.
+  double max_command_rad = 35.0 * std::numbers::pi / 180.0;
+};
+
+// Returns nullopt when valid, else a message naming the key (e.g. "control.schedule.points[3].time_s") and
+// what is expected.
+std::optional<std::string> validate(const ControlConfig& config);
+
+// A rudder controller. Stateful (PID integral); deterministic; not thread-safe per instance.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // The commanded rudder angle (rad) for this control step; dt_s (s, >= 0) is the time since the previous
+  // call.
+  virtual double command_rad(const ControlInput& in, double dt_s) = 0;
+  // Clears any internal state (integrators).
+  virtual void reset() {}
+};
+
+class FixedController final : public Controller {
+ public:
+  FixedController(double rudder_rad, double max_command_rad);
+  double command_rad(const ControlInput& in, double dt_s) override;
+
+ private:
+  double rudder_rad_;
+};
+
+class ScheduledController final : public Controller {
+ public:
+  ScheduledController(ScheduleConfig schedule, double max_command_rad);
+  double command_rad(const ControlInput& in, double dt_s) override;
+
+ private:
+  ScheduleConfig schedule_;
+  double max_command_rad_;
+};
+
+// Matsumura (1977) eq. 16: the rudder that cancels the yaw moment, delta = -(N_v v + N_r r + N_w) / N_delta,
+// clamped to +-max_command_rad. Returns 0 when N_delta is 0.
+class CounterRudderController final : public Controller {
+ public:
+  explicit CounterRudderController(double max_command_rad);
+  double command_rad(const ControlInput& in, double dt_s) override;
+
+ private:
+  double max_command_rad_;
+};
+
+// Matsumura (1977) section 4-2, STEER: |psi_rel| >= threshold -> -sign(psi_rel) delta_s; else
+// |track displacement| >= threshold -> -sign(displacement) delta_s; else 0. The heading rule has priority.
+class BangBangController final : public Controller {
+ public:
+  explicit BangBangController(const BangBangConfig& config);
+  double command_rad(const ControlInput& in, double dt_s) override;
+
+ private:
+  BangBangConfig config_;
+};
+
+// The PID law of PidConfig on a given heading error; shared by the heading autopilot and LOS.
+class Pid {
+ public:
+  Pid(const PidConfig& config, double max_command_rad);
+  // error_rad = psi - psi_desired, yaw_rate_rad_s = r; returns the clamped command (rad).
+  double update(double error_rad, double yaw_rate_rad_s, double dt_s);
+  void reset() { integral_rad_s_ = 0.0; }
+  double integral_rad_s() const { return integral_rad_s_; }
+
+ private:
+  PidConfig config_;
+  double max_command_rad_;
+  double integral_rad_s_ = 0.0;
+};
+
+class PidHeadingController final : public Controller {
+ public:
+  PidHeadingController(const PidHeadingConfig& config, double max_command_rad);
+  double command_rad(const ControlInput& in, double dt_s) override;
+  void reset() override { pid_.reset(); }
+
+ private:
+  PidHeadingConfig config_;
+  Pid pid_;
+};
+
+class LosTrackController final : public Controller {
+ public:
+  LosTrackController(const LosConfig& config, double max_command_rad);
+  double command_rad(const ControlInput& in, double dt_s) override;
+  void reset() override { pid_.reset(); }
+  // Desired heading relative to the canal axis (rad) for a lateral offset (m): -atan((offset - track) /
+  // lookahead).
+  double desired_heading_rel_axis_rad(double lateral_offset_m) const;
+
+ private:
+  LosConfig config_;
+  Pid pid_;
+};
+
+// Builds the controller of config.mode. Throws std::invalid_argument with validate()'s message when invalid.
+std::unique_ptr<Controller> make_controller(const ControlConfig& config);
+
+// Wraps an angle to (-pi, pi] (rad).
+double wrap_angle_rad(double angle_rad);
+
+}  // namespace engine
