@@ -1,6 +1,10 @@
 # The hydro library: force models and estimators from the source papers. Eigen only: no Bullet, no rendering.
 add_library(hydro
   src/csv.cpp
+  src/derivatives.cpp
+  src/nomoto.cpp
+  src/reference_integrator.cpp
+  src/wall_effect.cpp
 )
 target_include_directories(hydro PUBLIC include)
 target_link_libraries(hydro PUBLIC Eigen3::Eigen)

@@ -73,9 +73,11 @@ double wall_table_C_N(int beta_index, int offset_index);
 // above. y_over_B signed (our frame: starboard +), beta_rad signed (bow to starboard +). No factors applied.
 WallCoefficients matsumura_wall_coefficients(double y_over_B, double beta_rad);
 
-// Schoenherr width factor a_n / a_4.8 (table 4-1): exact at the listed widths b/B = 2, 3, 4, 4.8, 5, 6, 7, 8;
-// between them interpolated linearly in log(a_n) (the ratio falls by two orders of magnitude over 2..8, so a
-// log-linear interpolation stays positive and monotone); outside 2..8 clamped to the end value and flagged.
+// Schoenherr width factor a_n / a_4.8 (table 4-1): exactly the printed ratio column at the listed widths
+// b/B = 2, 3, 4, 4.8, 5, 6, 7, 8 (it differs from the printed a_n / a_4.8 by up to 0.13 %, a rounding in the
+// paper); between them interpolated linearly in log(ratio) (the ratio falls by two orders of magnitude over
+// 2..8, so a log-linear interpolation stays positive and monotone); outside 2..8 clamped to the end value and
+// flagged.
 double width_factor(double width_over_beam, bool* outside_table = nullptr);
 
 // Depth factor alpha(h/d) / alpha(7.9) with alpha = 2.16 (h/d)^-1 - 1.1152 (h/d)^-2 (eq. 20, table 4-2).
