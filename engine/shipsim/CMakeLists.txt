@@ -3,6 +3,7 @@
 add_executable(shipsim
   main.cpp
   command.cpp
+  cmd_indices.cpp
 )
 target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
 shipsim_warnings(shipsim)

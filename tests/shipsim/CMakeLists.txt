@@ -1,1 +1,10 @@
-# Tests of shipsim.
+# Tests of the shipsim command line: each runs the built executable (SHIPSIM_EXE) and checks its output and exit code.
+add_executable(test_shipsim
+  test_indices.cpp
+)
+target_link_libraries(test_shipsim PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_shipsim PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
+                                                SHIPSIM_HYDRO_DATA_DIR="${CMAKE_SOURCE_DIR}/hydro/data")
+add_dependencies(test_shipsim shipsim)
+shipsim_warnings(test_shipsim)
+gtest_discover_tests(test_shipsim DISCOVERY_TIMEOUT 60)
