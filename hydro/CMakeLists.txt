@@ -1,6 +1,10 @@
 # The hydro library: force models and estimators from the source papers. Eigen only: no Bullet, no rendering.
 add_library(hydro
   src/csv.cpp
+  src/kappa.cpp
+  src/nasu_hull.cpp
+  src/roll.cpp
+  src/squat.cpp
   src/derivatives.cpp
   src/nomoto.cpp
   src/reference_integrator.cpp

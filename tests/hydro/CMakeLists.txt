@@ -2,8 +2,12 @@
 add_executable(test_hydro
   test_csv.cpp
   test_derivatives.cpp
+  test_kappa.cpp
+  test_nasu_hull.cpp
   test_nomoto.cpp
   test_reference_integrator.cpp
+  test_roll.cpp
+  test_squat.cpp
   test_wall_effect.cpp
 )
 target_link_libraries(test_hydro PRIVATE hydro GTest::gtest_main)

@@ -15,8 +15,8 @@ struct SquatInputs {
   double block_coefficient = 0;  // C_b, in (0, 1]
   double water_depth_m = 0;      // h (m), > T
   double speed_m_s = 0;          // speed through the water V (m/s), >= 0
-  // Canal cross-section area A_c (m^2) for the blockage factor S = A_s/A_c, A_s = 0.98 B T (Barrass' midship
-  // area). 0 = open water / unknown: Barrass then uses his open-water form.
+  // Canal cross-section area A_c (m^2) for the blockage factor S = A_s/A_c with A_s = B T (Barrass: S = b
+  // T/(B h) for a rectangular canal). 0 = open water / unknown: Barrass then uses his open-water form.
   double channel_area_m2 = 0;
 };
 

@@ -1,0 +1,132 @@
+#include "hydro/squat.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "hydro/units.hpp"
+
+namespace hydro {
+namespace {
+
+std::string fmt(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+// Validates the common inputs; throws std::invalid_argument naming the field.
+void validate(const SquatInputs& in, const char* function) {
+  auto fail = [function](const std::string& text) {
+    throw std::invalid_argument(std::string(function) + ": " + text);
+  };
+  auto positive = [&fail](const char* name, double value) {
+    if (!(value > 0) || !std::isfinite(value)) fail(std::string(name) + " must be > 0, got " + fmt(value));
+  };
+  positive("length_pp_m", in.length_pp_m);
+  positive("breadth_m", in.breadth_m);
+  positive("draft_m", in.draft_m);
+  positive("water_depth_m", in.water_depth_m);
+  if (!(in.block_coefficient > 0 && in.block_coefficient <= 1)) {
+    fail("block_coefficient must be in (0, 1], got " + fmt(in.block_coefficient));
+  }
+  if (!(in.water_depth_m > in.draft_m)) {
+    fail("water_depth_m must be > draft_m (the ship is aground), got h = " + fmt(in.water_depth_m) +
+         " <= T = " + fmt(in.draft_m));
+  }
+  if (!(in.speed_m_s >= 0) || !std::isfinite(in.speed_m_s))
+    fail("speed_m_s must be >= 0, got " + fmt(in.speed_m_s));
+  if (!(in.channel_area_m2 >= 0) || !std::isfinite(in.channel_area_m2)) {
+    fail("channel_area_m2 must be >= 0 (0 = open water), got " + fmt(in.channel_area_m2));
+  }
+  if (in.channel_area_m2 > 0 && !(in.channel_area_m2 > in.breadth_m * in.draft_m)) {
+    fail("channel_area_m2 must exceed the ship's midship area B T = " + fmt(in.breadth_m * in.draft_m) +
+         ", got " + fmt(in.channel_area_m2));
+  }
+}
+
+// Appends "name value outside [lo, hi]" to the result's note when value is outside the range.
+void check_range(SquatResult& result, const char* name, double value, double lo, double hi) {
+  if (value >= lo && value <= hi) return;
+  result.within_validity = false;
+  if (!result.validity_note.empty()) result.validity_note += "; ";
+  result.validity_note +=
+      std::string(name) + " = " + fmt(value) + " outside [" + fmt(lo) + ", " + fmt(hi) + "]";
+}
+
+// Common fields: Fnh and the blockage factor.
+SquatResult start_result(const SquatInputs& in) {
+  SquatResult result;
+  result.depth_froude_number = in.speed_m_s / std::sqrt(kGravity_m_s2 * in.water_depth_m);
+  result.blockage_factor = in.channel_area_m2 > 0 ? in.breadth_m * in.draft_m / in.channel_area_m2 : 0.0;
+  return result;
+}
+
+}  // namespace
+
+SquatResult squat_icorels(const SquatInputs& in, double c0) {
+  validate(in, "squat_icorels");
+  if (!(c0 > 0) || !std::isfinite(c0))
+    throw std::invalid_argument("squat_icorels: c0 must be > 0, got " + fmt(c0));
+  SquatResult result = start_result(in);
+  const double fnh = result.depth_froude_number;
+  if (!(fnh < 1.0)) {
+    throw std::domain_error(
+        "squat_icorels: depth Froude number Fnh = " + fmt(fnh) +
+        " >= 1; the shallow-water formula has no meaning at or beyond the critical speed");
+  }
+  // ICORELS (PIANC 1997, "Approach channels: a guide for design", eq. for bow squat; Huuska 1976):
+  // S_b = C0 (nabla / L_pp^2) Fnh^2 / sqrt(1 - Fnh^2).
+  const double volume_m3 = in.block_coefficient * in.length_pp_m * in.breadth_m * in.draft_m;
+  const double shape = volume_m3 / (in.length_pp_m * in.length_pp_m) * fnh * fnh / std::sqrt(1.0 - fnh * fnh);
+  result.bow_m = c0 * shape;
+  // Midship sinkage from Tuck (1966) / Tuck & Taylor (1970) slender-body theory, C_s = 1.46 with the same
+  // factor; the stern follows from a rigid hull trimming linearly: stern = 2 midship - bow.
+  constexpr double kTuckSinkageCoefficient = 1.46;
+  result.midship_m = kTuckSinkageCoefficient * shape;
+  result.stern_m = 2.0 * result.midship_m - result.bow_m;
+  result.max_m = std::max(result.bow_m, result.stern_m);
+  // PIANC's stated range of the data behind the formula.
+  check_range(result, "Fnh", fnh, 0.0, 0.7);
+  check_range(result, "C_b", in.block_coefficient, 0.6, 0.8);
+  check_range(result, "B/T", in.breadth_m / in.draft_m, 2.19, 3.5);
+  check_range(result, "L_pp/B", in.length_pp_m / in.breadth_m, 5.5, 8.5);
+  check_range(result, "h/T", in.water_depth_m / in.draft_m, 1.1, 2.5);
+  return result;
+}
+
+double barrass_open_water_max_squat_m(double block_coefficient, double speed_kn) {
+  return block_coefficient * speed_kn * speed_kn / 100.0;
+}
+
+double barrass_confined_max_squat_m(double block_coefficient, double speed_kn) {
+  return block_coefficient * speed_kn * speed_kn / 50.0;
+}
+
+SquatResult squat_barrass(const SquatInputs& in) {
+  validate(in, "squat_barrass");
+  SquatResult result = start_result(in);
+  const double speed_kn = m_s_to_knots(in.speed_m_s);
+  double max_squat_m = 0;
+  if (in.channel_area_m2 > 0) {
+    // Barrass (2004), Ship Squat and Interaction: S_max = C_b S^0.81 V_k^2.08 / 20 (m), S = A_s / A_c.
+    max_squat_m =
+        in.block_coefficient * std::pow(result.blockage_factor, 0.81) * std::pow(speed_kn, 2.08) / 20.0;
+    check_range(result, "blockage factor S", result.blockage_factor, 0.100, 0.265);
+  } else {
+    // Open water (no channel given): Barrass' simplified S_max = C_b V_k^2 / 100.
+    max_squat_m = barrass_open_water_max_squat_m(in.block_coefficient, speed_kn);
+  }
+  check_range(result, "h/T", in.water_depth_m / in.draft_m, 1.1, 1.4);
+  // Barrass gives the maximum and its end (bow for C_b > 0.7, stern below, even keel at 0.7) but no value for
+  // the other end: apply S_max as bodily sinkage everywhere (conservative for grounding, no trim).
+  result.bow_m = max_squat_m;
+  result.midship_m = max_squat_m;
+  result.stern_m = max_squat_m;
+  result.max_m = max_squat_m;
+  return result;
+}
+
+}  // namespace hydro

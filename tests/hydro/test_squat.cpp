@@ -1,0 +1,128 @@
+// Squat: ICORELS/Huuska bow squat at a reference case, its speed dependence and validity flags; Barrass'
+// blockage formula through its exponents and its agreement with his simplified confined-channel form.
+#include "hydro/squat.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "hydro/units.hpp"
+
+namespace hydro {
+namespace {
+
+// B 36.0 m, L_pp 221.6 m, C_b 0.8738, T 7.1 m, h 15.2 m at 10 kn.
+SquatInputs reference_case(double speed_kn) {
+  SquatInputs in;
+  in.length_pp_m = 221.6;
+  in.breadth_m = 36.0;
+  in.draft_m = 7.1;
+  in.block_coefficient = 0.8738;
+  in.water_depth_m = 15.2;
+  in.speed_m_s = knots_to_m_s(speed_kn);
+  return in;
+}
+
+TEST(SquatIcorels, ReferenceCaseGivesTheBowSquat) {
+  const SquatResult r = squat_icorels(reference_case(10.0));
+  // 0.47 m printed to two decimals: half a centimetre. (Hand value 2.4 * 1.00786 * 0.19571 = 0.4734 m.)
+  EXPECT_NEAR(r.bow_m, 0.47, 0.005);
+  EXPECT_NEAR(r.bow_m, 0.4734, 0.0005);
+  EXPECT_NEAR(r.depth_froude_number, 0.4213, 0.0005);
+  // The case lies outside PIANC's C_b (0.6..0.8) and B/T (2.19..3.5) ranges: flagged and named.
+  EXPECT_FALSE(r.within_validity);
+  EXPECT_NE(r.validity_note.find("C_b"), std::string::npos) << r.validity_note;
+  EXPECT_NE(r.validity_note.find("B/T"), std::string::npos) << r.validity_note;
+  // Midship from Tuck's 1.46, stern from linear trim; the bow goes down most: pitch bow-down (< 0).
+  EXPECT_NEAR(r.midship_m, r.bow_m * 1.46 / 2.4, 1e-12);
+  EXPECT_NEAR(r.stern_m, 2 * r.midship_m - r.bow_m, 1e-12);
+  EXPECT_NEAR(r.max_m, r.bow_m, 1e-12);
+  EXPECT_LT(r.pitch_rad(221.6), 0.0);
+}
+
+TEST(SquatIcorels, ScalesWithC0AndWithTheDepthFroudeNumber) {
+  const SquatResult a = squat_icorels(reference_case(10.0));
+  const SquatResult open = squat_icorels(reference_case(10.0), kIcorelsC0OpenWaterVariant);
+  EXPECT_NEAR(open.bow_m / a.bow_m, 2.0 / 2.4, 1e-12);
+  const SquatResult b = squat_icorels(reference_case(6.0));
+  const auto shape = [](double fnh) { return fnh * fnh / std::sqrt(1 - fnh * fnh); };
+  EXPECT_NEAR(b.bow_m / a.bow_m, shape(b.depth_froude_number) / shape(a.depth_froude_number), 1e-12);
+  EXPECT_DOUBLE_EQ(squat_icorels(reference_case(0.0)).bow_m, 0.0);
+}
+
+TEST(SquatIcorels, FlagsHighSpeedAndRejectsSupercritical) {
+  // Fnh 0.8: still evaluated, flagged.
+  SquatInputs in = reference_case(0);
+  in.speed_m_s = 0.8 * std::sqrt(kGravity_m_s2 * in.water_depth_m);
+  const SquatResult r = squat_icorels(in);
+  EXPECT_FALSE(r.within_validity);
+  EXPECT_NE(r.validity_note.find("Fnh"), std::string::npos);
+  EXPECT_TRUE(std::isfinite(r.bow_m));
+  in.speed_m_s = 1.05 * std::sqrt(kGravity_m_s2 * in.water_depth_m);
+  EXPECT_THROW(squat_icorels(in), std::domain_error);
+  // A ship inside every range is not flagged: C_b 0.7, B/T 3, L/B 7, h/T 1.5, 8 kn.
+  SquatInputs ok;
+  ok.length_pp_m = 140;
+  ok.breadth_m = 20;
+  ok.draft_m = 20.0 / 3;
+  ok.block_coefficient = 0.7;
+  ok.water_depth_m = 10;
+  ok.speed_m_s = knots_to_m_s(8);
+  EXPECT_TRUE(squat_icorels(ok).within_validity) << squat_icorels(ok).validity_note;
+  ok.water_depth_m = 6.0;  // aground
+  EXPECT_THROW(squat_icorels(ok), std::invalid_argument);
+}
+
+SquatInputs canal_case(double speed_kn, double blockage) {
+  SquatInputs in;
+  in.length_pp_m = 200;
+  in.breadth_m = 30;
+  in.draft_m = 10;
+  in.block_coefficient = 0.8;
+  in.water_depth_m = 12;  // h/T 1.2
+  in.speed_m_s = knots_to_m_s(speed_kn);
+  in.channel_area_m2 = in.breadth_m * in.draft_m / blockage;
+  return in;
+}
+
+TEST(SquatBarrass, BlockageFormulaHasItsExponentsAndMatchesTheSimplifiedForms) {
+  const SquatResult base = squat_barrass(canal_case(8.0, 0.15));
+  EXPECT_TRUE(base.within_validity) << base.validity_note;
+  EXPECT_NEAR(base.blockage_factor, 0.15, 1e-12);
+  // Hand value: 0.8 * 0.15^0.81 * 8^2.08 / 20.
+  EXPECT_NEAR(base.max_m, 0.8 * std::pow(0.15, 0.81) * std::pow(8.0, 2.08) / 20.0, 1e-9);
+  // V^2.08 and S^0.81.
+  EXPECT_NEAR(squat_barrass(canal_case(16.0, 0.15)).max_m / base.max_m, std::pow(2.0, 2.08), 1e-9);
+  EXPECT_NEAR(squat_barrass(canal_case(8.0, 0.24)).max_m / base.max_m, std::pow(1.6, 0.81), 1e-9);
+  // Barrass' confined form C_b V^2 / 50 is the blockage formula near S = 0.25 at 10 kn (within 3 %).
+  const double confined = barrass_confined_max_squat_m(0.8, 10.0);
+  EXPECT_NEAR(confined, 1.6, 1e-12);
+  EXPECT_NEAR(squat_barrass(canal_case(10.0, 0.25)).max_m, confined, 0.03 * confined);
+  // Open water (no channel): C_b V^2 / 100, half the confined value.
+  SquatInputs open = canal_case(10.0, 0.25);
+  open.channel_area_m2 = 0;
+  EXPECT_NEAR(squat_barrass(open).max_m, barrass_open_water_max_squat_m(0.8, 10.0), 1e-12);
+  EXPECT_NEAR(barrass_open_water_max_squat_m(0.8, 10.0), 0.8, 1e-12);
+  // Bodily sinkage, no trim.
+  EXPECT_DOUBLE_EQ(base.bow_m, base.stern_m);
+  EXPECT_DOUBLE_EQ(base.pitch_rad(200), 0.0);
+}
+
+TEST(SquatBarrass, FlagsBlockageAndDepthOutsideItsRange) {
+  const SquatResult wide = squat_barrass(canal_case(8.0, 0.05));
+  EXPECT_FALSE(wide.within_validity);
+  EXPECT_NE(wide.validity_note.find("blockage"), std::string::npos) << wide.validity_note;
+  SquatInputs deep = canal_case(8.0, 0.15);
+  deep.water_depth_m = 30;
+  const SquatResult d = squat_barrass(deep);
+  EXPECT_FALSE(d.within_validity);
+  EXPECT_NE(d.validity_note.find("h/T"), std::string::npos);
+  SquatInputs bad = canal_case(8.0, 0.15);
+  bad.channel_area_m2 = 100;  // smaller than the ship's section
+  EXPECT_THROW(squat_barrass(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hydro
