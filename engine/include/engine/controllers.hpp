@@ -64,10 +64,10 @@ struct BangBangConfig {
 // Derivative on the yaw rate (no derivative kick on setpoint steps). Anti-windup: the integral stops growing
 // while the output is saturated in the direction it would push, and is bounded by integral_limit_rad_s.
 struct PidConfig {
-  double kp = 1.0;                    // rudder per heading error (rad/rad)
-  double ki_1_s = 0.0;                // rudder per integrated heading error (rad/(rad s))
-  double kd_s = 10.0;                 // rudder per yaw rate (rad/(rad/s)) = s
-  double integral_limit_rad_s = 1.0;  // |integral(e)| bound (rad s)
+  double kp = 1.0;                     // rudder per heading error (rad/rad)
+  double ki_1_s = 0.0;                 // rudder per integrated heading error (rad/(rad s))
+  double kd_s = 10.0;                  // rudder per yaw rate (rad/(rad/s)) = s
+  double integral_limit_rad_s = 10.0;  // |integral(e)| bound (rad s)
 };
 
 struct PidHeadingConfig {

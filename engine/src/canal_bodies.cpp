@@ -1,0 +1,110 @@
+#include "engine/canal_bodies.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace engine {
+
+namespace {
+
+// Shrinks a convex counter-clockwise polygon by a distance (m): each edge moves inwards by margin_m.
+// Collinear vertices are dropped first (their edges would be parallel).
+std::vector<Eigen::Vector2d> shrink_convex(const std::vector<Eigen::Vector2d>& poly, double margin_m) {
+  std::vector<Eigen::Vector2d> p;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = poly[(i + n - 1) % n];
+    const Eigen::Vector2d& b = poly[i];
+    const Eigen::Vector2d& c = poly[(i + 1) % n];
+    const Eigen::Vector2d u = b - a, v = c - b;
+    if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-9 * u.norm() * v.norm()) p.push_back(b);
+  }
+  if (margin_m <= 0.0) return p;
+  std::vector<Eigen::Vector2d> out;
+  const std::size_t m = p.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Vector2d d0 = (p[i] - p[(i + m - 1) % m]).normalized();
+    const Eigen::Vector2d d1 = (p[(i + 1) % m] - p[i]).normalized();
+    // Inward (left) normals of a counter-clockwise polygon; the miter point lies on both offset edges.
+    const Eigen::Vector2d n0(-d0.y(), d0.x()), n1(-d1.y(), d1.x());
+    out.push_back(p[i] + margin_m * (n0 + n1) / (1.0 + n0.dot(n1)));
+  }
+  return out;
+}
+
+}  // namespace
+
+CanalBodies::CanalBodies(const CanalGeometry& canal, const CanalBodyOptions& options) {
+  if (!(options.margin_m >= 0.0)) throw std::invalid_argument("canal_bodies.margin_m: expected >= 0");
+  const std::vector<double> stations = canal.mesh_stations_m(options.pieces);
+  const std::array<CanalGeometry::Section, 3> sections = {
+      canal.port_bank_section(), canal.starboard_bank_section(), canal.bed_section()};
+  for (std::size_t part = 0; part < 3; ++part) {
+    compounds_[part] = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/true);
+    for (const auto& piece : sections[part].convex_pieces) {
+      const std::vector<Eigen::Vector2d> poly = shrink_convex(piece, options.margin_m);
+      for (std::size_t k = 0; k + 1 < stations.size(); ++k) {
+        // The piece between two stations: the hull of the section polygon at both ends, about its centroid.
+        std::vector<btVector3> points;
+        for (std::size_t end = 0; end < 2; ++end) {
+          const double s = stations[k + end];
+          const Eigen::Vector2d c = canal.axis_point_m(s);
+          const double heading = canal.axis_heading_rad(s);
+          const Eigen::Vector2d n(-std::sin(heading), std::cos(heading));
+          for (const auto& q : poly) {
+            const Eigen::Vector2d xy = c + q.x() * n;
+            points.emplace_back(xy.x(), xy.y(), q.y());
+          }
+        }
+        btVector3 centroid(0, 0, 0);
+        for (const auto& q : points) centroid += q;
+        centroid /= static_cast<btScalar>(points.size());
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const auto& q : points) hull->addPoint(q - centroid, false);
+        hull->recalcLocalAabb();
+        hull->setMargin(options.margin_m);
+        btTransform local;
+        local.setIdentity();
+        local.setOrigin(centroid);
+        compounds_[part]->addChildShape(local, hull.get());
+        pieces_.push_back(std::move(hull));
+      }
+    }
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, compounds_[part].get());
+    info.m_friction = options.friction;
+    info.m_restitution = options.restitution;
+    bodies_[part] = std::make_unique<btRigidBody>(info);
+    btTransform identity;
+    identity.setIdentity();
+    bodies_[part]->setWorldTransform(identity);
+  }
+}
+
+CanalBodies::~CanalBodies() { remove_from_world(); }
+
+void CanalBodies::add_to_world(btDynamicsWorld& world) {
+  if (world_ != nullptr)
+    throw std::logic_error("CanalBodies::add_to_world: the bodies are already in a world");
+  world_ = &world;
+  for (auto& body : bodies_) world.addRigidBody(body.get());
+}
+
+void CanalBodies::remove_from_world() {
+  if (world_ == nullptr) return;
+  for (auto& body : bodies_) world_->removeRigidBody(body.get());
+  world_ = nullptr;
+}
+
+std::optional<CanalPart> CanalBodies::classify(const btCollisionObject* object) const {
+  for (std::size_t part = 0; part < 3; ++part)
+    if (object == bodies_[part].get()) return static_cast<CanalPart>(part);
+  return std::nullopt;
+}
+
+int CanalBodies::piece_count(CanalPart part) const {
+  return compounds_[static_cast<std::size_t>(part)]->getNumChildShapes();
+}
+
+}  // namespace engine
