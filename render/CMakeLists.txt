@@ -1,1 +1,18 @@
-# The render library: filled in by its issue.
+# The render library: OSMesa offscreen frames of a plain snapshot, PNG/MP4 output, HUD text, track plots.
+# Links libOSMesa (which exports the GL API itself), never libGL: with libGL every glGetString returns NULL.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+
+add_library(render STATIC
+  src/gl.cpp
+  src/image.cpp
+  src/plot.cpp
+  src/renderer.cpp
+  src/sequence.cpp
+  src/synthetic.cpp
+  src/text.cpp
+)
+target_include_directories(render PUBLIC include PRIVATE src)
+target_link_libraries(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)
+shipsim_warnings(render)

@@ -1,1 +1,9 @@
-# Tests of render.
+# Tests of render: golden images, content checks, MP4, determinism, plots.
+# Regenerate the golden images with SHIPSIM_UPDATE_GOLDEN=1 (see test_render.cpp).
+add_executable(test_render
+  test_render.cpp
+)
+target_link_libraries(test_render PRIVATE render GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE SHIPSIM_RENDER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+shipsim_warnings(test_render)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)

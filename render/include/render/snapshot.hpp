@@ -18,7 +18,7 @@
 
 namespace render {
 
-// A linear RGB colour with alpha, each channel 0..1.
+// A display (sRGB-encoded) colour with alpha, each channel 0..1.
 struct Rgba {
   float r = 1.0f;
   float g = 1.0f;
@@ -35,7 +35,8 @@ struct Mesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<Eigen::Vector3d> normals;  // optional unit normals, one per position; empty: computed
   Rgba colour{0.6f, 0.6f, 0.6f, 1.0f};
-  bool flat_shaded = false;  // true: one normal per face (canal slopes); false: smooth
+  bool flat_shaded = false;          // true: one normal per face (canal slopes); false: smooth
+  std::vector<Rgba> vertex_colours;  // optional, one per position (e.g. boot-topping); empty: colour
 };
 
 // A polyline lying on the water surface (earth z = 0), e.g. the canal centreline or a limit line.
@@ -43,7 +44,7 @@ struct Polyline {
   std::string name;
   std::vector<Eigen::Vector2d> points_xy_m;  // earth (x, y), metres
   Rgba colour{1.0f, 1.0f, 1.0f, 1.0f};
-  double width_m = 1.0;  // drawn width on the water in the 3D views, metres
+  double width_px = 2.0;  // drawn width in pixels at a 720-pixel-high image (scaled with the image height)
 };
 
 // The rectangle of water drawn at z = 0 (earth frame, metres).
@@ -135,7 +136,7 @@ struct RunHistory {
   std::vector<TrackPoint> track;    // time-ordered, earth frame
   std::vector<EventMarker> events;  // drawn when event.time_s <= frame.time_s
   Rgba track_colour{1.0f, 0.35f, 0.1f, 1.0f};
-  double track_width_m = 0.0;  // drawn width of the track, metres; 0: breadth_m / 10
+  double track_width_px = 3.0;  // drawn width of the track in pixels at 720 pixels high (scaled)
 };
 
 }  // namespace render

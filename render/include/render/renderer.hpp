@@ -1,0 +1,118 @@
+#pragma once
+// The OSMesa offscreen renderer: draws a RunHistory's geometry and one FrameState to an RGB image.
+//
+// Usage:
+//   render::RenderSettings settings;          // 1280x720, chase camera, HUD on
+//   render::Renderer renderer(settings);      // creates the OSMesa context (llvmpipe, GL core 3.3+)
+//   renderer.set_run(history);                // uploads the canal and hull once
+//   render::Image image = renderer.render(frame_state);
+//
+// Output is deterministic: the same settings, run and frame give byte-identical images on one machine.
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "render/image.hpp"
+#include "render/snapshot.hpp"
+
+namespace render {
+
+// The five camera kinds.
+enum class CameraKind {
+  kTopDown,       // orthographic, straight down, canal-aligned (x to the right, starboard down), follows G
+  kChase,         // perspective, behind and above the ship, follows her heading
+  kBankSide,      // perspective, fixed on the port bank, turns to keep the ship in view
+  kBridge,        // perspective, at the bridge eye, looking ahead along the body x axis (rolls and pitches)
+  kCrossSection,  // orthographic, looking along +x from astern: canal section at G, hull heel, squat, UKC
+};
+
+// "top", "chase", "bank", "bridge", "section" (the CLI names) <-> CameraKind. parse throws
+// std::invalid_argument naming the value and the accepted names.
+CameraKind parse_camera(std::string_view name);
+std::string_view camera_name(CameraKind kind);
+
+// Camera placement. Lengths are in ship lengths L (Hull::length_m) unless the name says metres.
+struct CameraSettings {
+  CameraKind kind = CameraKind::kChase;
+  double top_down_view_lengths = 3.0;                                  // top-down: visible width, in L
+  double chase_distance_lengths = 1.1;                                 // chase: eye behind G, in L
+  double chase_height_lengths = 0.35;                                  // chase: eye above the water, in L
+  double bank_station_x_m = std::numeric_limits<double>::quiet_NaN();  // bank: earth x; NaN: middle of track
+  double bank_height_m = std::numeric_limits<double>::quiet_NaN();     // bank: eye above water; NaN: 0.12 L
+  // bridge: eye in the body frame, metres; NaN components: x = -0.38 L, y = 0, z = 3 m above the mesh top.
+  Eigen::Vector3d bridge_eye_body_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double field_of_view_deg = 40.0;  // perspective cameras: vertical field of view, degrees (bridge x1.5)
+};
+
+// What and how to draw. Defaults give the demo look.
+struct RenderSettings {
+  int width_px = 1280;
+  int height_px = 720;
+  CameraSettings camera;
+  bool draw_hud = true;
+  bool draw_hull = true;
+  bool draw_water = true;
+  bool draw_lines = true;    // centreline, limit lines, track
+  bool draw_markers = true;  // event markers
+  bool draw_forces = true;   // force arrows
+  int msaa_samples = 4;      // multisample anti-aliasing (0: off); deterministic either way
+  // Force arrows: metres of arrow per newton; 0: per frame, the largest arrow is 0.4 L long.
+  double force_arrow_m_per_N = 0.0;
+  // HUD font (TrueType). Debian package fonts-dejavu-core.
+  std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+};
+
+// The pixel rectangle of the HUD's text panel (top-left origin), for tests and compositing.
+struct PixelRect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
+// Draws frames offscreen with OSMesa (link -lOSMesa, never -lGL). One GL context per Renderer; not
+// thread-safe.
+class Renderer {
+ public:
+  // Creates the context. Throws std::runtime_error when OSMesa cannot give GL >= 3.3 core, or the font is
+  // missing, and std::invalid_argument for a size outside 16..8192 pixels.
+  explicit Renderer(const RenderSettings& settings);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads the static geometry and the hull; keeps a copy of the track and events. Call before render().
+  // Throws std::invalid_argument for an index outside its mesh, or a hull with length_m <= 0.
+  void set_run(const RunHistory& run);
+
+  // Renders one frame (camera, 3D scene, overlays, HUD). Throws std::logic_error before set_run().
+  Image render(const FrameState& frame);
+
+  // The pixel position (top-left origin, x right, y down) of an earth-frame point for `frame`'s camera;
+  // nullopt behind a perspective camera.
+  std::optional<Eigen::Vector2d> project(const FrameState& frame, const Eigen::Vector3d& p_E_m) const;
+
+  // The HUD panel of the last render (zero-sized when the HUD is off).
+  PixelRect last_hud_rect() const;
+
+  const RenderSettings& settings() const;
+  void set_camera(const CameraSettings& camera);
+  // Changes what is drawn (camera, draw_* flags, arrow scale). Throws std::invalid_argument when the size,
+  // msaa_samples or font differ from the constructor's (those need a new Renderer).
+  void set_settings(const RenderSettings& settings);
+  // GL_RENDERER and GL_VERSION of the context (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile)
+  // Mesa 22.3.6").
+  std::string gl_renderer() const;
+  std::string gl_version() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace render

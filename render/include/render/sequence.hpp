@@ -1,0 +1,85 @@
+#pragma once
+// Frame sequences: time-lapse resampling, PNG frames, an H.264 MP4 through ffmpeg, a poster frame.
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+#include "render/snapshot.hpp"
+
+namespace render {
+
+// Samples `states` (time-ordered) at video frame times t_k = t_0 + k * speedup / fps up to the last state's
+// time. Numbers and the pose are interpolated linearly (angles along the short way); text, forces and
+// track_count come from the earlier state. Throws std::invalid_argument for fps <= 0, speedup <= 0, or
+// unordered times.
+std::vector<FrameState> resample(std::span<const FrameState> states, double fps, double speedup);
+
+// Pipes raw RGB frames into ffmpeg: -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -pix_fmt
+// yuv420p. Writes to a temporary file and renames it on success, so the MP4 is whole or absent.
+class Mp4Writer {
+ public:
+  // Starts ffmpeg. Throws std::runtime_error when `ffmpeg` is not an executable (on PATH when it has no '/'),
+  // or for an odd width/height (yuv420p needs even sizes).
+  Mp4Writer(const std::filesystem::path& mp4_path, int width_px, int height_px, double fps,
+            const std::string& ffmpeg = "ffmpeg");
+  ~Mp4Writer();  // abandons an unfinished file
+  Mp4Writer(const Mp4Writer&) = delete;
+  Mp4Writer& operator=(const Mp4Writer&) = delete;
+
+  // Throws std::runtime_error when the size differs or ffmpeg stopped reading.
+  void write(const Image& frame);
+  // Waits for ffmpeg; throws std::runtime_error with its exit status (and log file) unless it is 0.
+  void finish();
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path temp_path_;
+  std::filesystem::path log_path_;
+  int width_px_;
+  int height_px_;
+  std::FILE* pipe_ = nullptr;
+};
+
+// Where `name` resolves as an executable ("ffmpeg" searches PATH); empty when none.
+std::filesystem::path find_executable(const std::string& name);
+
+// What render_sequence writes.
+struct SequenceSettings {
+  double fps = 30.0;             // video frames per second
+  double speedup = 1.0;          // simulated seconds per video second (time-lapse > 1)
+  bool write_png_frames = true;  // DIR/frame_00000.png ...
+  bool write_mp4 = true;         // DIR/<mp4_name>
+  std::string mp4_name = "render.mp4";
+  std::string poster_name = "poster.png";  // always written
+  // Time of the poster frame, s (the last video frame at or before it); NaN: the last frame.
+  double poster_time_s = std::numeric_limits<double>::quiet_NaN();
+  std::string ffmpeg = "ffmpeg";
+};
+
+// What render_sequence did.
+struct SequenceReport {
+  int frame_count = 0;  // video frames rendered
+  bool mp4_written = false;
+  std::filesystem::path mp4_path;  // set when written
+  std::string mp4_error;           // why no MP4 (ffmpeg missing or failed); empty when written or not asked
+  std::filesystem::path poster_path;
+};
+
+// Called after each frame with (frames done, frames total).
+using ProgressFn = std::function<void(int done, int total)>;
+
+// Renders `states` (after resample) with `renderer` (set_run already called) into out_dir (created if
+// needed). A missing or failing ffmpeg does not stop the PNG frames: the report says why there is no MP4.
+// Throws std::runtime_error for an unwritable directory or PNG.
+SequenceReport render_sequence(Renderer& renderer, std::span<const FrameState> states,
+                               const std::filesystem::path& out_dir, const SequenceSettings& settings,
+                               const ProgressFn& progress = {});
+
+}  // namespace render

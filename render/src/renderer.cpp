@@ -1,0 +1,1068 @@
+// The OSMesa renderer: context, geometry upload, cameras, passes, read-back and the CPU-drawn HUD.
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "gl.hpp"
+#include "text.hpp"
+
+namespace render {
+
+namespace {
+
+using detail::GpuMesh;
+using detail::Vertex;
+using Eigen::Matrix3d;
+using Eigen::Matrix4d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kKnot_m_s = 1852.0 / 3600.0;
+constexpr double kLineLift_m = 0.05;  // lines on the water are drawn this far above z = 0 (earth z = -0.05)
+
+// ---- Shaders
+// -------------------------------------------------------------------------------------------------
+
+// Meshes: lit smooth (mode 0), lit flat from screen-space derivatives (mode 1), unlit (mode 2). Two-sided.
+constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_colour;
+uniform mat4 u_view_proj;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+out vec3 v_world;
+out vec3 v_normal;
+out vec4 v_colour;
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  v_colour = a_colour;
+  gl_Position = u_view_proj * world;
+}
+)";
+
+constexpr const char* kMeshFragment = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_colour;
+uniform int u_mode;
+uniform vec3 u_sun;       // unit vector towards the sun (renderer frame)
+uniform vec3 u_eye;       // camera position (renderer frame)
+uniform bool u_eye_at_infinity;
+uniform vec3 u_view_dir;  // orthographic: direction the camera looks
+uniform float u_specular;
+uniform float u_alpha_scale;
+out vec4 frag_colour;
+void main() {
+  if (u_mode == 2) { frag_colour = vec4(v_colour.rgb, v_colour.a * u_alpha_scale); return; }
+  vec3 n = (u_mode == 1) ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
+  vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - v_world);
+  if (dot(n, to_eye) < 0.0) n = -n;
+  float diffuse = max(dot(n, u_sun), 0.0);
+  vec3 h = normalize(u_sun + to_eye);
+  float spec = u_specular * pow(max(dot(n, h), 0.0), 48.0);
+  vec3 c = v_colour.rgb * (0.38 + 0.62 * diffuse) + vec3(spec);
+  frag_colour = vec4(min(c, vec3(1.0)), v_colour.a * u_alpha_scale);
+}
+)";
+
+// Lines of constant pixel width: each segment becomes a screen-space quad (clipped at the near side first).
+constexpr const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_proj;
+void main() { gl_Position = u_view_proj * vec4(a_position, 1.0); }
+)";
+
+constexpr const char* kLineGeometry = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 u_viewport;
+uniform float u_width_px;
+const float kNear = 1e-4;
+void emit(vec2 s, float z, float w) {
+  gl_Position = vec4(s / (0.5 * u_viewport) * w, z, w);
+  EmitVertex();
+}
+void main() {
+  vec4 p0 = gl_in[0].gl_Position;
+  vec4 p1 = gl_in[1].gl_Position;
+  if (p0.w < kNear && p1.w < kNear) return;
+  if (p0.w < kNear) p0 = mix(p0, p1, (kNear - p0.w) / (p1.w - p0.w));
+  if (p1.w < kNear) p1 = mix(p1, p0, (kNear - p1.w) / (p0.w - p1.w));
+  vec2 s0 = p0.xy / p0.w * 0.5 * u_viewport;
+  vec2 s1 = p1.xy / p1.w * 0.5 * u_viewport;
+  vec2 d = s1 - s0;
+  float len = length(d);
+  vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
+  vec2 e = dir * 0.5 * u_width_px;
+  vec2 n = vec2(-dir.y, dir.x) * 0.5 * u_width_px;
+  emit(s0 - e + n, p0.z, p0.w);
+  emit(s0 - e - n, p0.z, p0.w);
+  emit(s1 + e + n, p1.z, p1.w);
+  emit(s1 + e - n, p1.z, p1.w);
+  EndPrimitive();
+}
+)";
+
+constexpr const char* kLineFragment = R"(#version 330 core
+uniform vec4 u_colour;
+out vec4 frag_colour;
+void main() { frag_colour = u_colour; }
+)";
+
+// Sky: a full-screen triangle with a vertical gradient.
+constexpr const char* kSkyVertex = R"(#version 330 core
+out float v_height;
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  v_height = 0.5 * (p.y + 1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kSkyFragment = R"(#version 330 core
+in float v_height;
+uniform vec3 u_top;
+uniform vec3 u_bottom;
+out vec4 frag_colour;
+void main() { frag_colour = vec4(mix(u_bottom, u_top, clamp(v_height, 0.0, 1.0)), 1.0); }
+)";
+
+// ---- Colours
+// -------------------------------------------------------------------------------------------------
+
+constexpr Rgba kSkyTop{0.42f, 0.62f, 0.88f, 1.0f};
+constexpr Rgba kSkyHorizon{0.82f, 0.89f, 0.95f, 1.0f};
+constexpr Rgba kLand{0.43f, 0.52f, 0.31f, 1.0f};
+constexpr Rgba kWater{0.10f, 0.34f, 0.52f, 0.55f};
+constexpr Rgba kDeepWater{0.06f, 0.20f, 0.33f, 1.0f};
+constexpr Rgba kSectionWaterFront{0.10f, 0.36f, 0.55f, 0.40f};
+constexpr Rgba kWhite{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Rgba kBlack{0.0f, 0.0f, 0.0f, 1.0f};
+
+Rgba marker_colour(EventKind kind) {
+  switch (kind) {
+    case EventKind::kBankContact:
+      return {0.95f, 0.10f, 0.10f, 1.0f};
+    case EventKind::kGrounding:
+      return {0.85f, 0.10f, 0.85f, 1.0f};
+    case EventKind::kLimitLineCrossed:
+      return {1.00f, 0.85f, 0.05f, 1.0f};
+    case EventKind::kOther:
+      break;
+  }
+  return {0.95f, 0.95f, 0.95f, 1.0f};
+}
+
+// ---- Geometry helpers
+// ----------------------------------------------------------------------------------------
+
+// R_EB from ZYX Euler angles (MODELS.md section 1).
+Matrix3d rotation_EB(const Pose& pose) {
+  return (Eigen::AngleAxisd(pose.yaw_rad, Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pose.pitch_rad, Vector3d::UnitY()) *
+          Eigen::AngleAxisd(pose.roll_rad, Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Matrix4d look_at(const Vector3d& eye, const Vector3d& target, const Vector3d& up) {
+  const Vector3d f = (target - eye).normalized();
+  const Vector3d s = f.cross(up).normalized();
+  const Vector3d u = s.cross(f);
+  Matrix4d m = Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Matrix4d perspective(double fov_y_rad, double aspect, double near_m, double far_m) {
+  const double f = 1.0 / std::tan(0.5 * fov_y_rad);
+  Matrix4d m = Matrix4d::Zero();
+  m(0, 0) = f / aspect;
+  m(1, 1) = f;
+  m(2, 2) = (far_m + near_m) / (near_m - far_m);
+  m(2, 3) = 2.0 * far_m * near_m / (near_m - far_m);
+  m(3, 2) = -1.0;
+  return m;
+}
+
+Matrix4d ortho(double half_w, double half_h, double near_m, double far_m) {
+  Matrix4d m = Matrix4d::Identity();
+  m(0, 0) = 1.0 / half_w;
+  m(1, 1) = 1.0 / half_h;
+  m(2, 2) = -2.0 / (far_m - near_m);
+  m(2, 3) = -(far_m + near_m) / (far_m - near_m);
+  return m;
+}
+
+void put(float (&dst)[3], const Vector3d& v) {
+  dst[0] = static_cast<float>(v.x());
+  dst[1] = static_cast<float>(v.y());
+  dst[2] = static_cast<float>(v.z());
+}
+
+Vertex make_vertex(const Vector3d& p, const Vector3d& n, const Rgba& c) {
+  Vertex v{};
+  put(v.position, p);
+  put(v.normal, n);
+  v.colour[0] = c.r;
+  v.colour[1] = c.g;
+  v.colour[2] = c.b;
+  v.colour[3] = c.a;
+  return v;
+}
+
+// Appends a quad (a, b, c, d counter-clockwise) as two triangles.
+void add_quad(std::vector<Vertex>& v, std::vector<GLuint>& idx, const Vector3d& a, const Vector3d& b,
+              const Vector3d& c, const Vector3d& d, const Vector3d& n, const Rgba& colour) {
+  const auto base = static_cast<GLuint>(v.size());
+  for (const Vector3d* p : {&a, &b, &c, &d}) v.push_back(make_vertex(*p, n, colour));
+  for (GLuint k : {0u, 1u, 2u, 0u, 2u, 3u}) idx.push_back(base + k);
+}
+
+// An octahedron marker of radius r at c.
+void add_diamond(std::vector<Vertex>& v, std::vector<GLuint>& idx, const Vector3d& c, double r,
+                 const Rgba& colour) {
+  const auto base = static_cast<GLuint>(v.size());
+  const std::array<Vector3d, 6> p{c + Vector3d(r, 0, 0),       c - Vector3d(r, 0, 0),
+                                  c + Vector3d(0, r, 0),       c - Vector3d(0, r, 0),
+                                  c + Vector3d(0, 0, 1.6 * r), c - Vector3d(0, 0, 1.6 * r)};
+  for (const Vector3d& q : p) v.push_back(make_vertex(q, Vector3d::Zero(), colour));
+  const GLuint faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                              {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (const auto& f : faces) {
+    for (GLuint k : f) idx.push_back(base + k);
+  }
+}
+
+// An arrow from a to b: square shaft of half-width w, square pyramid head of length 4w... scaled to the
+// arrow.
+void add_arrow(std::vector<Vertex>& v, std::vector<GLuint>& idx, const Vector3d& a, const Vector3d& b,
+               double w, const Rgba& colour) {
+  const Vector3d axis = b - a;
+  const double length = axis.norm();
+  if (length <= 1e-9) return;
+  const Vector3d dir = axis / length;
+  const Vector3d helper = std::abs(dir.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX();
+  const Vector3d e1 = dir.cross(helper).normalized();
+  const Vector3d e2 = dir.cross(e1);
+  const double head = std::min(0.35 * length, 6.0 * w);
+  const Vector3d neck = b - head * dir;
+  const auto base = static_cast<GLuint>(v.size());
+  const std::array<Vector3d, 4> corner{e1 + e2, -e1 + e2, -e1 - e2, e1 - e2};
+  for (const Vector3d& c : corner) v.push_back(make_vertex(a + w * c, Vector3d::Zero(), colour));     // 0..3
+  for (const Vector3d& c : corner) v.push_back(make_vertex(neck + w * c, Vector3d::Zero(), colour));  // 4..7
+  for (const Vector3d& c : corner)
+    v.push_back(make_vertex(neck + 2.5 * w * c, Vector3d::Zero(), colour));  // 8..11
+  v.push_back(make_vertex(b, Vector3d::Zero(), colour));                     // 12
+  for (GLuint k = 0; k < 4; ++k) {
+    const GLuint n = (k + 1) % 4;
+    for (GLuint q : {k, n, 4 + n, k, 4 + n, 4 + k}) idx.push_back(base + q);  // shaft side
+    for (GLuint q : {8 + k, 8 + n, 12u}) idx.push_back(base + q);             // head side
+  }
+  for (GLuint q : {0u, 1u, 2u, 0u, 2u, 3u, 8u, 9u, 10u, 8u, 10u, 11u}) idx.push_back(base + q);  // caps
+}
+
+std::string format(const char* fmt, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, fmt, value);
+  return buffer;
+}
+
+double wrap_pi(double angle_rad) {
+  double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+// A camera: view-projection in the earth frame, and what the shader needs.
+struct Camera {
+  Matrix4d view_proj = Matrix4d::Identity();
+  Vector3d eye = Vector3d::Zero();
+  Vector3d view_dir = Vector3d::UnitX();
+  bool orthographic = false;
+};
+
+}  // namespace
+
+CameraKind parse_camera(std::string_view name) {
+  if (name == "top") return CameraKind::kTopDown;
+  if (name == "chase") return CameraKind::kChase;
+  if (name == "bank") return CameraKind::kBankSide;
+  if (name == "bridge") return CameraKind::kBridge;
+  if (name == "section") return CameraKind::kCrossSection;
+  throw std::invalid_argument("camera '" + std::string(name) +
+                              "': expected one of top, chase, bank, bridge, section");
+}
+
+std::string_view camera_name(CameraKind kind) {
+  switch (kind) {
+    case CameraKind::kTopDown:
+      return "top";
+    case CameraKind::kChase:
+      return "chase";
+    case CameraKind::kBankSide:
+      return "bank";
+    case CameraKind::kBridge:
+      return "bridge";
+    case CameraKind::kCrossSection:
+      return "section";
+  }
+  return "chase";
+}
+
+struct Renderer::Impl {
+  RenderSettings settings;
+  OSMesaContext context = nullptr;
+  std::vector<std::uint8_t> buffer;  // the OSMesa colour buffer, RGBA, bottom row first
+  GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
+  GLuint mesh_program = 0, line_program = 0, sky_program = 0, empty_vao = 0;
+  std::unique_ptr<detail::TextRenderer> text;
+
+  // The run.
+  bool has_run = false;
+  Vector3d origin_m = Vector3d::Zero();  // GL positions are earth positions minus this origin
+  RunHistory run;                        // copy of the plain data (the section view slices the canal meshes)
+  std::vector<GpuMesh> static_meshes;
+  GpuMesh land, water, hull;
+  std::vector<std::pair<GpuMesh, const Polyline*>> lines;
+  GpuMesh track;
+  GpuMesh dynamic;                 // markers, arrows, section geometry: rebuilt per frame
+  double hull_top_z_B_m = 0.0;     // highest point of the hull mesh (min body z), metres
+  double hull_bottom_z_B_m = 0.0;  // lowest point (max body z)
+  double land_z_m = 0.0;           // bank-top level (min earth z of the static meshes)
+  PixelRect hud_rect;
+
+  void make_current() {
+    if (OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, settings.width_px, settings.height_px) ==
+        0) {
+      throw std::runtime_error("render: OSMesaMakeCurrent failed");
+    }
+  }
+
+  double ship_length() const { return run.hull.length_m; }
+  Camera camera(const FrameState& frame) const;
+  void upload_run();
+  void draw_mesh(const GpuMesh& mesh, const Camera& cam, const Matrix4d& model, int mode, float specular,
+                 float alpha_scale = 1.0f);
+  void draw_line(const GpuMesh& mesh, GLenum primitive, GLsizei count, const Camera& cam, const Rgba& colour,
+                 double width_px);
+  void draw_3d(const FrameState& frame, const Camera& cam);
+  void draw_section(const FrameState& frame, const Camera& cam);
+  Image read_back();
+  void draw_overlays(Image& image, const FrameState& frame, const Camera& cam);
+  void draw_hud(Image& image, const FrameState& frame);
+  double arrow_scale(const FrameState& frame) const;
+  std::optional<Vector2d> to_pixel(const Camera& cam, const Vector3d& p_E) const;
+  double pixel_scale() const { return settings.height_px / 720.0; }
+};
+
+Renderer::Renderer(const RenderSettings& settings) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.settings = settings;
+  if (settings.width_px < 16 || settings.height_px < 16 || settings.width_px > 8192 ||
+      settings.height_px > 8192) {
+    throw std::invalid_argument("render: image size " + std::to_string(settings.width_px) + "x" +
+                                std::to_string(settings.height_px) + " outside 16..8192 pixels");
+  }
+  if (settings.msaa_samples < 0 || settings.msaa_samples > 16) {
+    throw std::invalid_argument("render: msaa_samples " + std::to_string(settings.msaa_samples) +
+                                " outside 0..16");
+  }
+  m.text = std::make_unique<detail::TextRenderer>(settings.font_path);
+  // A core 3.3 context (llvmpipe answers with its highest core version, 4.5 on Mesa 22.3).
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (m.context == nullptr) {
+    throw std::runtime_error(
+        "render: OSMesa could not create a GL 3.3 core context (is libosmesa6 installed?)");
+  }
+  m.buffer.assign(static_cast<std::size_t>(settings.width_px) * settings.height_px * 4, 0);
+  m.make_current();
+  if (glGetString(GL_VERSION) == nullptr) {
+    throw std::runtime_error("render: glGetString returns NULL (linked against libGL instead of libOSMesa?)");
+  }
+  m.mesh_program = detail::build_program(kMeshVertex, nullptr, kMeshFragment);
+  m.line_program = detail::build_program(kLineVertex, kLineGeometry, kLineFragment);
+  m.sky_program = detail::build_program(kSkyVertex, nullptr, kSkyFragment);
+  glGenVertexArrays(1, &m.empty_vao);
+  // The drawing framebuffer: multisampled when asked, resolved into OSMesa's buffer by a blit.
+  if (settings.msaa_samples > 0) {
+    glGenFramebuffers(1, &m.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+    glGenRenderbuffers(1, &m.colour_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, m.colour_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, settings.msaa_samples, GL_RGBA8, settings.width_px,
+                                     settings.height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.colour_rb);
+    glGenRenderbuffers(1, &m.depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, m.depth_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, settings.msaa_samples, GL_DEPTH_COMPONENT24,
+                                     settings.width_px, settings.height_px);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.depth_rb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("render: the multisampled framebuffer is incomplete (try msaa_samples = 0)");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+}
+
+Renderer::~Renderer() {
+  Impl& m = *impl_;
+  if (m.context != nullptr) {
+    OSMesaMakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, m.settings.width_px,
+                      m.settings.height_px);
+    for (GpuMesh& g : m.static_meshes) g.release();
+    for (auto& l : m.lines) l.first.release();
+    for (GpuMesh* g : {&m.land, &m.water, &m.hull, &m.track, &m.dynamic}) g->release();
+    OSMesaDestroyContext(m.context);
+  }
+}
+
+const RenderSettings& Renderer::settings() const { return impl_->settings; }
+void Renderer::set_camera(const CameraSettings& camera) { impl_->settings.camera = camera; }
+
+void Renderer::set_settings(const RenderSettings& settings) {
+  const RenderSettings& old = impl_->settings;
+  if (settings.width_px != old.width_px || settings.height_px != old.height_px ||
+      settings.msaa_samples != old.msaa_samples || settings.font_path != old.font_path) {
+    throw std::invalid_argument("render: set_settings cannot change the size, msaa_samples or font_path");
+  }
+  impl_->settings = settings;
+}
+PixelRect Renderer::last_hud_rect() const { return impl_->hud_rect; }
+
+std::string Renderer::gl_renderer() const {
+  impl_->make_current();
+  const auto* s = glGetString(GL_RENDERER);
+  return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+std::string Renderer::gl_version() const {
+  impl_->make_current();
+  const auto* s = glGetString(GL_VERSION);
+  return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+void Renderer::set_run(const RunHistory& run) {
+  if (!(run.hull.length_m > 0.0) || !(run.hull.breadth_m > 0.0)) {
+    throw std::invalid_argument("render: hull length_m and breadth_m must be > 0 (got " +
+                                std::to_string(run.hull.length_m) + ", " +
+                                std::to_string(run.hull.breadth_m) + ")");
+  }
+  auto check = [](const Mesh& mesh, const char* owner) {
+    const std::size_t n = mesh.positions_m.size();
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      for (std::uint32_t i : mesh.triangles[t]) {
+        if (i >= n) {
+          throw std::invalid_argument(std::string("render: ") + owner + " mesh '" + mesh.name +
+                                      "' triangle " + std::to_string(t) + " has index " + std::to_string(i) +
+                                      " >= " + std::to_string(n) + " positions");
+        }
+      }
+    }
+    if (!mesh.normals.empty() && mesh.normals.size() != n) {
+      throw std::invalid_argument(std::string("render: ") + owner + " mesh '" + mesh.name +
+                                  "' has normals.size() != positions_m.size()");
+    }
+    if (!mesh.vertex_colours.empty() && mesh.vertex_colours.size() != n) {
+      throw std::invalid_argument(std::string("render: ") + owner + " mesh '" + mesh.name +
+                                  "' has vertex_colours.size() != positions_m.size()");
+    }
+  };
+  for (const Mesh& mesh : run.canal.meshes) check(mesh, "static");
+  check(run.hull.mesh, "hull");
+  impl_->run = run;
+  impl_->make_current();
+  impl_->upload_run();
+  impl_->has_run = true;
+}
+
+void Renderer::Impl::upload_run() {
+  for (GpuMesh& g : static_meshes) g.release();
+  static_meshes.clear();
+  for (auto& l : lines) l.first.release();
+  lines.clear();
+  const WaterExtent& w = run.canal.water;
+  origin_m = Vector3d(0.5 * (w.x_min_m + w.x_max_m), 0.5 * (w.y_min_m + w.y_max_m), 0.0);
+  const double L = ship_length();
+
+  // Meshes with normals (given, smooth from faces, or left to the shader for flat shading).
+  auto to_gpu = [&](const Mesh& mesh, const Vector3d& offset, GpuMesh& out) {
+    const std::size_t n = mesh.positions_m.size();
+    std::vector<Vector3d> normals = mesh.normals;
+    if (normals.empty()) {
+      normals.assign(n, Vector3d::Zero());
+      if (!mesh.flat_shaded) {
+        for (const auto& t : mesh.triangles) {
+          const Vector3d& a = mesh.positions_m[t[0]];
+          const Vector3d face = (mesh.positions_m[t[1]] - a).cross(mesh.positions_m[t[2]] - a);
+          for (std::uint32_t i : t) normals[i] += face;
+        }
+        for (Vector3d& v : normals) v = v.norm() > 0.0 ? v.normalized() : Vector3d::UnitZ();
+      }
+    }
+    std::vector<Vertex> vertices(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      vertices[i] = make_vertex(mesh.positions_m[i] - offset, normals[i],
+                                mesh.vertex_colours.empty() ? mesh.colour : mesh.vertex_colours[i]);
+    }
+    std::vector<GLuint> indices;
+    indices.reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+    out.upload(vertices, indices, GL_STATIC_DRAW);
+    out.flat_shaded = mesh.flat_shaded;
+  };
+
+  // Static meshes, and the extent of the canal (the land plane surrounds it).
+  double x0 = w.x_min_m, x1 = w.x_max_m, y0 = w.y_min_m, y1 = w.y_max_m;
+  land_z_m = 0.0;
+  for (const Mesh& mesh : run.canal.meshes) {
+    static_meshes.emplace_back();
+    to_gpu(mesh, origin_m, static_meshes.back());
+    for (const Vector3d& p : mesh.positions_m) {
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      land_z_m = std::min(land_z_m, p.z());
+    }
+  }
+
+  // Land: four rectangles around the canal's extent at bank-top level (a little lower, against z-fighting).
+  {
+    std::vector<Vertex> v;
+    std::vector<GLuint> idx;
+    if (!run.canal.meshes.empty()) {
+      const double far = 40.0 * L + (x1 - x0);
+      const double z = land_z_m + 0.02;
+      const Vector3d up(0, 0, -1);
+      auto rect = [&](double ax, double ay, double bx, double by) {
+        add_quad(v, idx, Vector3d(ax, ay, z) - origin_m, Vector3d(bx, ay, z) - origin_m,
+                 Vector3d(bx, by, z) - origin_m, Vector3d(ax, by, z) - origin_m, up, kLand);
+      };
+      rect(x0 - far, y0 - far, x1 + far, y0);  // port side
+      rect(x0 - far, y1, x1 + far, y1 + far);  // starboard side
+      rect(x0 - far, y0, x0, y1);              // before the start
+      rect(x1, y0, x1 + far, y1);              // beyond the end
+    }
+    land.upload(v, idx, GL_STATIC_DRAW);
+  }
+
+  // Water: one translucent rectangle at z = 0.
+  {
+    std::vector<Vertex> v;
+    std::vector<GLuint> idx;
+    if (w.x_max_m > w.x_min_m && w.y_max_m > w.y_min_m) {
+      add_quad(v, idx, Vector3d(w.x_min_m, w.y_min_m, 0) - origin_m,
+               Vector3d(w.x_max_m, w.y_min_m, 0) - origin_m, Vector3d(w.x_max_m, w.y_max_m, 0) - origin_m,
+               Vector3d(w.x_min_m, w.y_max_m, 0) - origin_m, Vector3d(0, 0, -1), kWater);
+    }
+    water.upload(v, idx, GL_STATIC_DRAW);
+  }
+
+  // Hull (body frame; placed by the model matrix each frame).
+  to_gpu(run.hull.mesh, Vector3d::Zero(), hull);
+  hull_top_z_B_m = 0.0;
+  hull_bottom_z_B_m = 0.0;
+  for (const Vector3d& p : run.hull.mesh.positions_m) {
+    hull_top_z_B_m = std::min(hull_top_z_B_m, p.z());
+    hull_bottom_z_B_m = std::max(hull_bottom_z_B_m, p.z());
+  }
+
+  // Lines on the water: the centreline, the limit lines (as strips) and the track.
+  auto strip = [&](const std::vector<Vector2d>& points, GpuMesh& out) {
+    std::vector<Vertex> v;
+    v.reserve(points.size());
+    for (const Vector2d& p : points) {
+      v.push_back(make_vertex(Vector3d(p.x(), p.y(), -kLineLift_m) - origin_m, Vector3d::Zero(), kWhite));
+    }
+    out.upload(v, {}, GL_STATIC_DRAW);
+  };
+  std::vector<const Polyline*> polylines;
+  if (run.canal.centreline.points_xy_m.size() >= 2) polylines.push_back(&run.canal.centreline);
+  for (const Polyline& l : run.canal.limit_lines) {
+    if (l.points_xy_m.size() >= 2) polylines.push_back(&l);
+  }
+  for (const Polyline* l : polylines) {
+    lines.emplace_back(GpuMesh{}, l);
+    strip(l->points_xy_m, lines.back().first);
+  }
+  std::vector<Vector2d> track_xy;
+  track_xy.reserve(run.track.size());
+  for (const TrackPoint& p : run.track) track_xy.emplace_back(p.x_m, p.y_m);
+  strip(track_xy, track);
+}
+
+Camera Renderer::Impl::camera(const FrameState& frame) const {
+  const CameraSettings& c = settings.camera;
+  const double W = settings.width_px, H = settings.height_px, aspect = W / H;
+  const double L = ship_length();
+  const Vector3d g = frame.pose.position_m;
+  const WaterExtent& w = run.canal.water;
+  const bool has_water = w.x_max_m > w.x_min_m && w.y_max_m > w.y_min_m;
+  const double extent = std::max({w.x_max_m - w.x_min_m, w.y_max_m - w.y_min_m, 10.0 * L});
+  const Vector3d up(0, 0, -1);
+  const double fov = c.field_of_view_deg * kPi / 180.0;
+  Camera cam;
+  switch (c.kind) {
+    case CameraKind::kTopDown: {
+      // Canal-aligned chart view: x right, port up; follows G along x, keeps a narrow canal centred.
+      const double half_w = 0.5 * c.top_down_view_lengths * L, half_h = half_w / aspect;
+      const double canal_w = w.y_max_m - w.y_min_m;
+      const double yc = has_water && canal_w < 1.6 * half_h ? 0.5 * (w.y_min_m + w.y_max_m) : g.y();
+      const Vector3d target(g.x(), yc, 0.0);
+      cam.eye = target + Vector3d(0, 0, -5.0 * L);
+      cam.view_dir = Vector3d::UnitZ();
+      cam.orthographic = true;
+      cam.view_proj = ortho(half_w, half_h, 1.0, 5.0 * L + run.canal.depth_m + 10.0 * L) *
+                      look_at(cam.eye, target, Vector3d(0, -1, 0));
+      break;
+    }
+    case CameraKind::kChase: {
+      const Vector3d ahead(std::cos(frame.pose.yaw_rad), std::sin(frame.pose.yaw_rad), 0.0);
+      const Vector3d g0(g.x(), g.y(), 0.0);
+      cam.eye = g0 - c.chase_distance_lengths * L * ahead + Vector3d(0, 0, -c.chase_height_lengths * L);
+      const Vector3d target = g0 + 0.25 * L * ahead;
+      cam.view_dir = (target - cam.eye).normalized();
+      cam.view_proj = perspective(fov, aspect, 0.01 * L, 3.0 * extent) * look_at(cam.eye, target, up);
+      break;
+    }
+    case CameraKind::kBankSide: {
+      double x = c.bank_station_x_m;
+      if (std::isnan(x)) {
+        x = run.track.empty() ? origin_m.x() : 0.5 * (run.track.front().x_m + run.track.back().x_m);
+      }
+      const double height = std::isnan(c.bank_height_m) ? 0.12 * L : c.bank_height_m;
+      const double y = has_water ? w.y_min_m - 0.15 * L : g.y() - 2.0 * L;
+      cam.eye = Vector3d(x, y, -height);
+      const Vector3d target(g.x(), g.y(), 0.0);
+      cam.view_dir = (target - cam.eye).normalized();
+      cam.view_proj = perspective(fov, aspect, 1.0, 3.0 * extent) * look_at(cam.eye, target, up);
+      break;
+    }
+    case CameraKind::kBridge: {
+      Vector3d eye_B = c.bridge_eye_body_m;
+      if (std::isnan(eye_B.x())) eye_B.x() = -0.38 * L;
+      if (std::isnan(eye_B.y())) eye_B.y() = 0.0;
+      if (std::isnan(eye_B.z())) eye_B.z() = hull_top_z_B_m - 3.0;
+      const Matrix3d R = rotation_EB(frame.pose);
+      cam.eye = g + R * eye_B;
+      const Vector3d forward = R * Vector3d::UnitX();
+      // Look slightly down so the bow and the water ahead are in view.
+      const Vector3d target = cam.eye + forward + R * Vector3d(0, 0, 0.08);
+      cam.view_dir = (target - cam.eye).normalized();
+      cam.view_proj = perspective(1.5 * fov, aspect, 0.5, 3.0 * extent) *
+                      look_at(cam.eye, target, R * -Vector3d::UnitZ());
+      break;
+    }
+    case CameraKind::kCrossSection: {
+      // Orthographic, looking along +x from astern; frames the water section and the hull's height.
+      const double y_lo = has_water ? w.y_min_m : g.y() - 2.0 * run.hull.breadth_m;
+      const double y_hi = has_water ? w.y_max_m : g.y() + 2.0 * run.hull.breadth_m;
+      const double z_top = std::min(land_z_m, g.z() + hull_top_z_B_m - 2.0);
+      const double z_bot = std::max(run.canal.depth_m, g.z() + hull_bottom_z_B_m);
+      const double need_w = 1.12 * (y_hi - y_lo), need_h = 1.25 * (z_bot - z_top);
+      const double m_per_px = std::max(need_w / W, need_h / H);
+      const double half_w = 0.5 * m_per_px * W, half_h = 0.5 * m_per_px * H;
+      const Vector3d centre(g.x(), 0.5 * (y_lo + y_hi), 0.5 * (z_top + z_bot));
+      cam.eye = centre - 3.0 * L * Vector3d::UnitX();
+      cam.view_dir = Vector3d::UnitX();
+      cam.orthographic = true;
+      cam.view_proj = ortho(half_w, half_h, 0.1, 6.0 * L) * look_at(cam.eye, centre, up);
+      break;
+    }
+  }
+  return cam;
+}
+
+std::optional<Vector2d> Renderer::Impl::to_pixel(const Camera& cam, const Vector3d& p_E) const {
+  const Eigen::Vector4d clip = cam.view_proj * Eigen::Vector4d(p_E.x(), p_E.y(), p_E.z(), 1.0);
+  if (clip.w() <= 1e-9) return std::nullopt;
+  const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
+  return Vector2d(0.5 * (nx + 1.0) * settings.width_px, 0.5 * (1.0 - ny) * settings.height_px);
+}
+
+std::optional<Vector2d> Renderer::project(const FrameState& frame, const Vector3d& p_E_m) const {
+  if (!impl_->has_run) throw std::logic_error("render: Renderer::project before set_run");
+  return impl_->to_pixel(impl_->camera(frame), p_E_m);
+}
+
+void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Camera& cam, const Matrix4d& model, int mode,
+                               float specular, float alpha_scale) {
+  if (mesh.index_count == 0) return;
+  glUseProgram(mesh_program);
+  // Renderer frame = earth minus origin: fold the origin into the view-projection.
+  Matrix4d to_earth = Matrix4d::Identity();
+  to_earth.block<3, 1>(0, 3) = origin_m;
+  const Eigen::Matrix4f vp = (cam.view_proj * to_earth).cast<float>();
+  const Eigen::Matrix4f mf = model.cast<float>();
+  const Eigen::Matrix3f nm = model.block<3, 3>(0, 0).inverse().transpose().cast<float>();
+  glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_view_proj"), 1, GL_FALSE, vp.data());
+  glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, mf.data());
+  glUniformMatrix3fv(glGetUniformLocation(mesh_program, "u_normal_matrix"), 1, GL_FALSE, nm.data());
+  glUniform1i(glGetUniformLocation(mesh_program, "u_mode"), mesh.flat_shaded && mode == 0 ? 1 : mode);
+  const Eigen::Vector3f sun = Vector3d(0.35, 0.45, -0.82).normalized().cast<float>();
+  glUniform3fv(glGetUniformLocation(mesh_program, "u_sun"), 1, sun.data());
+  const Eigen::Vector3f eye = (cam.eye - origin_m).cast<float>();
+  glUniform3fv(glGetUniformLocation(mesh_program, "u_eye"), 1, eye.data());
+  glUniform1i(glGetUniformLocation(mesh_program, "u_eye_at_infinity"), cam.orthographic ? 1 : 0);
+  const Eigen::Vector3f dir = cam.view_dir.cast<float>();
+  glUniform3fv(glGetUniformLocation(mesh_program, "u_view_dir"), 1, dir.data());
+  glUniform1f(glGetUniformLocation(mesh_program, "u_specular"), specular);
+  glUniform1f(glGetUniformLocation(mesh_program, "u_alpha_scale"), alpha_scale);
+  glBindVertexArray(mesh.vao);
+  glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::Impl::draw_line(const GpuMesh& mesh, GLenum primitive, GLsizei count, const Camera& cam,
+                               const Rgba& colour, double width_px) {
+  if (count < 2) return;
+  glUseProgram(line_program);
+  Matrix4d to_earth = Matrix4d::Identity();
+  to_earth.block<3, 1>(0, 3) = origin_m;
+  const Eigen::Matrix4f vp = (cam.view_proj * to_earth).cast<float>();
+  glUniformMatrix4fv(glGetUniformLocation(line_program, "u_view_proj"), 1, GL_FALSE, vp.data());
+  glUniform2f(glGetUniformLocation(line_program, "u_viewport"), static_cast<float>(settings.width_px),
+              static_cast<float>(settings.height_px));
+  glUniform1f(glGetUniformLocation(line_program, "u_width_px"),
+              static_cast<float>(std::max(1.0, width_px * pixel_scale())));
+  glUniform4f(glGetUniformLocation(line_program, "u_colour"), colour.r, colour.g, colour.b, colour.a);
+  glBindVertexArray(mesh.vao);
+  glDrawArrays(primitive, 0, count);
+}
+
+double Renderer::Impl::arrow_scale(const FrameState& frame) const {
+  if (settings.force_arrow_m_per_N > 0.0) return settings.force_arrow_m_per_N;
+  double largest = 0.0;
+  for (const ForceArrow& f : frame.forces) largest = std::max(largest, f.force_N.norm());
+  return largest > 0.0 ? 0.4 * ship_length() / largest : 0.0;
+}
+
+// How many track points the frame shows.
+static std::size_t track_points(const RunHistory& run, const FrameState& frame) {
+  if (frame.track_count != std::numeric_limits<std::size_t>::max()) {
+    return std::min(frame.track_count, run.track.size());
+  }
+  const auto it = std::upper_bound(run.track.begin(), run.track.end(), frame.time_s,
+                                   [](double t, const TrackPoint& p) { return t < p.time_s; });
+  return static_cast<std::size_t>(it - run.track.begin());
+}
+
+void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
+  const double L = ship_length();
+  // Sky gradient behind everything.
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(sky_program);
+  glUniform3f(glGetUniformLocation(sky_program, "u_top"), kSkyTop.r, kSkyTop.g, kSkyTop.b);
+  glUniform3f(glGetUniformLocation(sky_program, "u_bottom"), kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b);
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  // Opaque: land, canal, hull, markers.
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  const Matrix4d identity = Matrix4d::Identity();
+  draw_mesh(land, cam, identity, 0, 0.0f);
+  for (const GpuMesh& g : static_meshes) draw_mesh(g, cam, identity, 0, 0.05f);
+  if (settings.draw_hull) {
+    Matrix4d model = Matrix4d::Identity();
+    model.block<3, 3>(0, 0) = rotation_EB(frame.pose);
+    model.block<3, 1>(0, 3) = frame.pose.position_m - origin_m;
+    draw_mesh(hull, cam, model, 0, 0.25f);
+  }
+  std::vector<Vertex> v;
+  std::vector<GLuint> idx;
+  if (settings.draw_markers) {
+    for (const EventMarker& e : run.events) {
+      if (e.time_s > frame.time_s) continue;
+      const double r = 0.035 * L;
+      add_diamond(
+          v, idx,
+          Vector3d(e.position_m.x(), e.position_m.y(), std::min(e.position_m.z(), 0.0) - 2.0 * r) - origin_m,
+          r, marker_colour(e.kind));
+    }
+    if (!idx.empty()) {
+      dynamic.upload(v, idx, GL_STREAM_DRAW);
+      dynamic.flat_shaded = true;
+      draw_mesh(dynamic, cam, identity, 1, 0.1f);
+    }
+  }
+
+  // Translucent water over the underwater hull, banks and bed.
+  if (settings.draw_water) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    draw_mesh(water, cam, identity, 0, 0.35f);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  // Lines on the water: depth-tested against the hull and banks, not written.
+  if (settings.draw_lines) {
+    glDepthMask(GL_FALSE);
+    for (const auto& [gpu, line] : lines)
+      draw_line(gpu, GL_LINE_STRIP, gpu.index_count, cam, line->colour, line->width_px);
+    draw_line(track, GL_LINE_STRIP, static_cast<GLsizei>(track_points(run, frame)), cam, run.track_colour,
+              run.track_width_px);
+    glDepthMask(GL_TRUE);
+  }
+
+  // Force arrows on top of everything.
+  if (settings.draw_forces && !frame.forces.empty()) {
+    v.clear();
+    idx.clear();
+    const double scale = arrow_scale(frame);
+    for (const ForceArrow& f : frame.forces) {
+      add_arrow(v, idx, f.origin_m - origin_m, f.origin_m + scale * f.force_N - origin_m, 0.006 * L,
+                f.colour);
+    }
+    if (!idx.empty()) {
+      glDisable(GL_DEPTH_TEST);
+      dynamic.upload(v, idx, GL_STREAM_DRAW);
+      dynamic.flat_shaded = true;
+      draw_mesh(dynamic, cam, identity, 1, 0.1f);
+      glEnable(GL_DEPTH_TEST);
+    }
+  }
+}
+
+void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
+  const double L = ship_length();
+  const Vector3d g = frame.pose.position_m;
+  const WaterExtent& w = run.canal.water;
+  const double y_lo = std::min(w.y_min_m, g.y() - 10.0 * L), y_hi = std::max(w.y_max_m, g.y() + 10.0 * L);
+  const double z_deep = std::max(run.canal.depth_m, 1.0) + 10.0 * L;
+  const Matrix4d identity = Matrix4d::Identity();
+  glClearColor(kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+
+  // Deep water behind the ship (the far side of the section).
+  std::vector<Vertex> v;
+  std::vector<GLuint> idx;
+  const Vector3d n(-1, 0, 0);
+  const double x_back = g.x() + 2.0 * L, x_front = g.x() - 1.0 * L;
+  add_quad(v, idx, Vector3d(x_back, y_lo, 0) - origin_m, Vector3d(x_back, y_hi, 0) - origin_m,
+           Vector3d(x_back, y_hi, z_deep) - origin_m, Vector3d(x_back, y_lo, z_deep) - origin_m, n,
+           kDeepWater);
+  dynamic.upload(v, idx, GL_STREAM_DRAW);
+  dynamic.flat_shaded = false;
+  draw_mesh(dynamic, cam, identity, 2, 0.0f);
+
+  // The hull, seen from astern.
+  glEnable(GL_DEPTH_TEST);
+  if (settings.draw_hull) {
+    Matrix4d model = Matrix4d::Identity();
+    model.block<3, 3>(0, 0) = rotation_EB(frame.pose);
+    model.block<3, 1>(0, 3) = g - origin_m;
+    draw_mesh(hull, cam, model, 0, 0.25f);
+  }
+  glDisable(GL_DEPTH_TEST);
+
+  // Translucent water in front: the underwater hull reads darker.
+  if (settings.draw_water) {
+    v.clear();
+    idx.clear();
+    add_quad(v, idx, Vector3d(x_front, y_lo, 0) - origin_m, Vector3d(x_front, y_hi, 0) - origin_m,
+             Vector3d(x_front, y_hi, z_deep) - origin_m, Vector3d(x_front, y_lo, z_deep) - origin_m, n,
+             kSectionWaterFront);
+    dynamic.upload(v, idx, GL_STREAM_DRAW);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    draw_mesh(dynamic, cam, identity, 2, 0.0f);
+    glDisable(GL_BLEND);
+  }
+
+  // The canal cut at x = G.x: every static triangle crossing the plane gives a profile segment, filled
+  // downward (the ground lies below its surface; no overhangs assumed).
+  v.clear();
+  idx.clear();
+  std::vector<Vertex> outline;
+  const double xc = g.x();
+  const double x_cut = x_front - 0.1;
+  for (const Mesh& mesh : run.canal.meshes) {
+    for (const auto& t : mesh.triangles) {
+      std::array<Vector3d, 3> p{mesh.positions_m[t[0]], mesh.positions_m[t[1]], mesh.positions_m[t[2]]};
+      std::array<double, 3> d{p[0].x() - xc, p[1].x() - xc, p[2].x() - xc};
+      std::vector<Vector2d> hits;  // (y, z)
+      for (int e = 0; e < 3; ++e) {
+        const int f = (e + 1) % 3;
+        if ((d[e] < 0.0) != (d[f] < 0.0)) {
+          const double s = d[e] / (d[e] - d[f]);
+          const Vector3d q = p[e] + s * (p[f] - p[e]);
+          hits.emplace_back(q.y(), q.z());
+        }
+      }
+      if (hits.size() != 2) continue;
+      const Rgba colour = mesh.colour;
+      const Rgba shade{0.75f * colour.r, 0.75f * colour.g, 0.75f * colour.b, 1.0f};
+      const Vector2d& a = hits[0];
+      const Vector2d& b = hits[1];
+      add_quad(v, idx, Vector3d(x_cut, a.x(), a.y()) - origin_m, Vector3d(x_cut, b.x(), b.y()) - origin_m,
+               Vector3d(x_cut, b.x(), z_deep) - origin_m, Vector3d(x_cut, a.x(), z_deep) - origin_m, n,
+               shade);
+      outline.push_back(make_vertex(Vector3d(x_cut, a.x(), a.y()) - origin_m, n, kBlack));
+      outline.push_back(make_vertex(Vector3d(x_cut, b.x(), b.y()) - origin_m, n, kBlack));
+    }
+  }
+  if (!idx.empty()) {
+    dynamic.upload(v, idx, GL_STREAM_DRAW);
+    draw_mesh(dynamic, cam, identity, 2, 0.0f);
+    dynamic.upload(outline, {}, GL_STREAM_DRAW);
+    draw_line(dynamic, GL_LINES, dynamic.index_count, cam, {0.25f, 0.2f, 0.12f, 1.0f}, 2.0);
+  }
+  // The still-water line.
+  std::vector<Vertex> waterline{make_vertex(Vector3d(x_cut, y_lo, 0) - origin_m, n, kWhite),
+                                make_vertex(Vector3d(x_cut, y_hi, 0) - origin_m, n, kWhite)};
+  dynamic.upload(waterline, {}, GL_STREAM_DRAW);
+  draw_line(dynamic, GL_LINES, 2, cam, {0.85f, 0.95f, 1.0f, 1.0f}, 2.0);
+}
+
+Image Renderer::Impl::read_back() {
+  const int W = settings.width_px, H = settings.height_px;
+  if (fbo != 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  glFinish();
+  // OSMesa's rows come bottom-up: flip once, dropping alpha.
+  Image image(W, H);
+  for (int y = 0; y < H; ++y) {
+    const std::uint8_t* src = &buffer[static_cast<std::size_t>(H - 1 - y) * W * 4];
+    std::uint8_t* dst = image.pixel(0, y);
+    for (int x = 0; x < W; ++x) {
+      dst[3 * x + 0] = src[4 * x + 0];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+  return image;
+}
+
+// Text with a one-pixel dark shadow, for labels over the scene.
+static void shadowed_text(detail::TextRenderer& text, Image& image, int x, int y, const std::string& s,
+                          int size, const Rgba& colour, detail::Anchor anchor = detail::Anchor::kLeft) {
+  text.draw(image, x + 1, y + 1, s, size, {0.0f, 0.0f, 0.0f, 0.8f}, anchor);
+  text.draw(image, x, y, s, size, colour, anchor);
+}
+
+void Renderer::Impl::draw_overlays(Image& image, const FrameState& frame, const Camera& cam) {
+  const int size = std::clamp(static_cast<int>(std::lround(settings.height_px / 45.0)), 8, 40);
+  if (settings.draw_forces && settings.camera.kind != CameraKind::kCrossSection) {
+    const double scale = arrow_scale(frame);
+    for (const ForceArrow& f : frame.forces) {
+      if (f.label.empty()) continue;
+      const auto tip = to_pixel(cam, f.origin_m + scale * f.force_N);
+      if (!tip) continue;
+      shadowed_text(*text, image, static_cast<int>(std::lround(tip->x())) + size / 2,
+                    static_cast<int>(std::lround(tip->y())), f.label, size, f.colour);
+    }
+  }
+  if (settings.draw_markers && settings.camera.kind != CameraKind::kCrossSection) {
+    for (const EventMarker& e : run.events) {
+      if (e.time_s > frame.time_s || e.label.empty()) continue;
+      const auto p = to_pixel(cam, e.position_m);
+      if (!p) continue;
+      shadowed_text(*text, image, static_cast<int>(std::lround(p->x())) + size,
+                    static_cast<int>(std::lround(p->y())) - size, e.label, size, marker_colour(e.kind));
+    }
+  }
+}
+
+void Renderer::Impl::draw_hud(Image& image, const FrameState& frame) {
+  hud_rect = {};
+  if (!settings.draw_hud) return;
+  const int size = std::clamp(static_cast<int>(std::lround(settings.height_px / 34.0)), 9, 48);
+  const int line = text->line_height(size);
+  const int pad = std::max(3, size / 2);
+  std::vector<std::string> rows;
+  rows.push_back("t " + format("%.1f s", frame.time_s));
+  rows.push_back("speed " + format("%.2f kn", frame.speed_m_s / kKnot_m_s));
+  rows.push_back("heading " + format("%+.1f\u00b0", wrap_pi(frame.heading_rad) * 180.0 / kPi));
+  const double rudder_deg = frame.rudder_rad * 180.0 / kPi;
+  rows.push_back("rudder " + (std::abs(rudder_deg) < 0.05 ? std::string("midships")
+                                                          : format("%.1f\u00b0", std::abs(rudder_deg)) +
+                                                                (rudder_deg > 0 ? " stbd" : " port")));
+  if (!std::isnan(frame.offset_over_B)) rows.push_back("y/B " + format("%+.2f", frame.offset_over_B));
+  if (!std::isnan(frame.ukc_m)) rows.push_back("UKC " + format("%.2f m", frame.ukc_m));
+  const double port = frame.bank_clearance_port_m, stbd = frame.bank_clearance_stbd_m;
+  if (!std::isnan(port) || !std::isnan(stbd)) {
+    const bool port_nearer = std::isnan(stbd) || (!std::isnan(port) && port <= stbd);
+    rows.push_back("bank " + format("%.1f m", port_nearer ? port : stbd) + (port_nearer ? " port" : " stbd"));
+  }
+  int width = 0;
+  for (const std::string& r : rows) width = std::max(width, text->measure(r, size));
+  hud_rect = {pad, pad, width + 2 * pad, static_cast<int>(rows.size()) * line + 2 * pad};
+  detail::fill_rect(image, hud_rect.x, hud_rect.y, hud_rect.width, hud_rect.height,
+                    {0.0f, 0.0f, 0.0f, 0.55f});
+  const int ascent = text->ascent(size);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    text->draw(image, hud_rect.x + pad, hud_rect.y + pad + ascent + static_cast<int>(i) * line, rows[i], size,
+               kWhite);
+  }
+  // The event banner, top centre.
+  if (!frame.event_text.empty()) {
+    const int w = text->measure(frame.event_text, size) + 2 * pad;
+    const int x = std::max(hud_rect.x + hud_rect.width + pad, (settings.width_px - w) / 2);
+    detail::fill_rect(image, x, pad, w, line + pad, {0.75f, 0.08f, 0.08f, 0.80f});
+    text->draw(image, x + pad, pad + pad / 2 + ascent, frame.event_text, size, kWhite);
+  }
+  // The camera's name, bottom left, small.
+  const int small = std::max(8, size * 3 / 4);
+  shadowed_text(*text, image, pad, settings.height_px - pad, std::string(camera_name(settings.camera.kind)),
+                small, {0.9f, 0.9f, 0.9f, 0.9f});
+}
+
+Image Renderer::render(const FrameState& frame) {
+  Impl& m = *impl_;
+  if (!m.has_run) throw std::logic_error("render: Renderer::render before set_run");
+  m.make_current();
+  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  glViewport(0, 0, m.settings.width_px, m.settings.height_px);
+  glClearColor(kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_CULL_FACE);
+  glDepthFunc(GL_LEQUAL);
+  const Camera cam = m.camera(frame);
+  if (m.settings.camera.kind == CameraKind::kCrossSection) {
+    m.draw_section(frame, cam);
+  } else {
+    m.draw_3d(frame, cam);
+  }
+  Image image = m.read_back();
+  m.draw_overlays(image, frame, cam);
+  m.draw_hud(image, frame);
+  return image;
+}
+
+}  // namespace render

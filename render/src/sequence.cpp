@@ -1,0 +1,253 @@
+// Frame sequences: resampling for time-lapse, PNG frames, MP4 through an ffmpeg pipe, the poster frame.
+#include "render/sequence.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+// Interpolates an angle along the short way round.
+double lerp_angle(double a, double b, double s) {
+  double d = std::fmod(b - a + kPi, 2.0 * kPi);
+  if (d < 0.0) d += 2.0 * kPi;
+  return a + (d - kPi) * s;
+}
+
+// NaN-aware: a NaN at either end gives the earlier value.
+double lerp_optional(double a, double b, double s) {
+  return std::isnan(a) || std::isnan(b) ? a : lerp(a, b, s);
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Ignores SIGPIPE while ffmpeg is fed, so a dead ffmpeg gives a write error, not a killed process.
+struct IgnoreSigpipe {
+  struct sigaction previous {};
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &previous);
+  }
+  ~IgnoreSigpipe() { sigaction(SIGPIPE, &previous, nullptr); }
+};
+
+}  // namespace
+
+std::vector<FrameState> resample(std::span<const FrameState> states, double fps, double speedup) {
+  if (!(fps > 0.0)) throw std::invalid_argument("render: fps must be > 0 (got " + std::to_string(fps) + ")");
+  if (!(speedup > 0.0)) {
+    throw std::invalid_argument("render: speedup must be > 0 (got " + std::to_string(speedup) + ")");
+  }
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    if (!(states[i].time_s >= states[i - 1].time_s)) {
+      throw std::invalid_argument("render: state " + std::to_string(i) + " has time " +
+                                  std::to_string(states[i].time_s) + " s before the previous state's");
+    }
+  }
+  std::vector<FrameState> out;
+  if (states.empty()) return out;
+  const double t0 = states.front().time_s, t1 = states.back().time_s;
+  const double step_s = speedup / fps;
+  std::size_t i = 0;
+  for (long k = 0;; ++k) {
+    const double t = t0 + static_cast<double>(k) * step_s;
+    if (t > t1 + 1e-9 * std::max(1.0, std::abs(t1))) break;
+    while (i + 1 < states.size() && states[i + 1].time_s <= t) ++i;
+    const FrameState& a = states[i];
+    FrameState f = a;
+    f.time_s = t;
+    if (i + 1 < states.size() && states[i + 1].time_s > a.time_s) {
+      const FrameState& b = states[i + 1];
+      const double s = (t - a.time_s) / (b.time_s - a.time_s);
+      f.pose.position_m = a.pose.position_m + s * (b.pose.position_m - a.pose.position_m);
+      f.pose.roll_rad = lerp_angle(a.pose.roll_rad, b.pose.roll_rad, s);
+      f.pose.pitch_rad = lerp_angle(a.pose.pitch_rad, b.pose.pitch_rad, s);
+      f.pose.yaw_rad = lerp_angle(a.pose.yaw_rad, b.pose.yaw_rad, s);
+      f.speed_m_s = lerp(a.speed_m_s, b.speed_m_s, s);
+      f.heading_rad = lerp_angle(a.heading_rad, b.heading_rad, s);
+      f.rudder_rad = lerp(a.rudder_rad, b.rudder_rad, s);
+      f.offset_over_B = lerp_optional(a.offset_over_B, b.offset_over_B, s);
+      f.ukc_m = lerp_optional(a.ukc_m, b.ukc_m, s);
+      f.bank_clearance_port_m = lerp_optional(a.bank_clearance_port_m, b.bank_clearance_port_m, s);
+      f.bank_clearance_stbd_m = lerp_optional(a.bank_clearance_stbd_m, b.bank_clearance_stbd_m, s);
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::filesystem::path find_executable(const std::string& name) {
+  if (name.empty()) return {};
+  if (name.find('/') != std::string::npos) {
+    return access(name.c_str(), X_OK) == 0 ? std::filesystem::path(name) : std::filesystem::path{};
+  }
+  const char* path_env = std::getenv("PATH");
+  std::stringstream dirs(path_env != nullptr ? path_env : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+    if (access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return candidate;
+  }
+  return {};
+}
+
+Mp4Writer::Mp4Writer(const std::filesystem::path& mp4_path, int width_px, int height_px, double fps,
+                     const std::string& ffmpeg)
+    : path_(mp4_path),
+      temp_path_(mp4_path.string() + ".tmp.mp4"),
+      log_path_(mp4_path.string() + ".ffmpeg.log"),
+      width_px_(width_px),
+      height_px_(height_px) {
+  const std::filesystem::path exe = find_executable(ffmpeg);
+  if (exe.empty()) {
+    throw std::runtime_error("ffmpeg not found ('" + ffmpeg +
+                             "' is not an executable on PATH; Debian package ffmpeg): no MP4 written");
+  }
+  if (width_px % 2 != 0 || height_px % 2 != 0) {
+    throw std::runtime_error("MP4 needs an even width and height for yuv420p (got " +
+                             std::to_string(width_px) + "x" + std::to_string(height_px) + ")");
+  }
+  if (!(fps > 0.0)) throw std::runtime_error("MP4 fps must be > 0");
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.6g", fps);
+  // -bitexact and one thread keep the file the same run to run.
+  const std::string command = shell_quote(exe.string()) +
+                              " -y -hide_banner -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
+                              std::to_string(width_px) + "x" + std::to_string(height_px) + " -r " + rate +
+                              " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 20 -threads 1"
+                              " -fflags +bitexact -flags:v +bitexact -movflags +faststart -f mp4 " +
+                              shell_quote(temp_path_.string()) + " 2> " + shell_quote(log_path_.string());
+  pipe_ = popen(command.c_str(), "w");
+  if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg: " + std::string(std::strerror(errno)));
+}
+
+Mp4Writer::~Mp4Writer() {
+  if (pipe_ != nullptr) {
+    IgnoreSigpipe guard;
+    pclose(pipe_);
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+  }
+}
+
+void Mp4Writer::write(const Image& frame) {
+  if (pipe_ == nullptr) throw std::runtime_error("MP4 " + path_.string() + ": write after finish");
+  if (frame.width != width_px_ || frame.height != height_px_) {
+    throw std::runtime_error("MP4 " + path_.string() + ": frame is " + std::to_string(frame.width) + "x" +
+                             std::to_string(frame.height) + ", expected " + std::to_string(width_px_) + "x" +
+                             std::to_string(height_px_));
+  }
+  IgnoreSigpipe guard;
+  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size()) {
+    throw std::runtime_error("MP4 " + path_.string() + ": ffmpeg stopped reading (see " + log_path_.string() +
+                             ")");
+  }
+}
+
+void Mp4Writer::finish() {
+  if (pipe_ == nullptr) return;
+  IgnoreSigpipe guard;
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  std::error_code ec;
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(temp_path_, ec);
+    const int code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    throw std::runtime_error("ffmpeg failed with exit status " + std::to_string(code) +
+                             " (log: " + log_path_.string() + "): no MP4 written");
+  }
+  std::filesystem::rename(temp_path_, path_, ec);
+  if (ec)
+    throw std::runtime_error("MP4 " + path_.string() + ": cannot rename the temporary file: " + ec.message());
+  std::filesystem::remove(log_path_, ec);
+}
+
+SequenceReport render_sequence(Renderer& renderer, std::span<const FrameState> states,
+                               const std::filesystem::path& out_dir, const SequenceSettings& settings,
+                               const ProgressFn& progress) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("render: cannot create " + out_dir.string() + ": " + ec.message());
+  const std::vector<FrameState> frames = resample(states, settings.fps, settings.speedup);
+  SequenceReport report;
+  report.frame_count = static_cast<int>(frames.size());
+  if (frames.empty()) throw std::runtime_error("render: no states to render");
+
+  // The poster: the last frame at or before the requested time; NaN: the last frame.
+  std::size_t poster_index = frames.size() - 1;
+  if (!std::isnan(settings.poster_time_s)) {
+    poster_index = 0;
+    while (poster_index + 1 < frames.size() && frames[poster_index + 1].time_s <= settings.poster_time_s) {
+      ++poster_index;
+    }
+  }
+
+  std::unique_ptr<Mp4Writer> mp4;
+  if (settings.write_mp4) {
+    try {
+      mp4 = std::make_unique<Mp4Writer>(out_dir / settings.mp4_name, renderer.settings().width_px,
+                                        renderer.settings().height_px, settings.fps, settings.ffmpeg);
+    } catch (const std::runtime_error& e) {
+      report.mp4_error = e.what();
+    }
+  }
+  Image poster;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    Image image = renderer.render(frames[k]);
+    if (settings.write_png_frames) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+      write_png(image, out_dir / name);
+    }
+    if (mp4) {
+      try {
+        mp4->write(image);
+      } catch (const std::runtime_error& e) {
+        report.mp4_error = e.what();
+        mp4.reset();
+      }
+    }
+    if (k == poster_index) poster = image;
+    if (progress) progress(static_cast<int>(k + 1), report.frame_count);
+  }
+  if (mp4) {
+    try {
+      mp4->finish();
+      report.mp4_written = true;
+      report.mp4_path = out_dir / settings.mp4_name;
+    } catch (const std::runtime_error& e) {
+      report.mp4_error = e.what();
+    }
+  }
+  report.poster_path = out_dir / settings.poster_name;
+  write_png(poster, report.poster_path);
+  return report;
+}
+
+}  // namespace render

@@ -1,0 +1,507 @@
+// Tests of the render library. Golden images live in tests/render/golden/; to regenerate them after an
+// intended change to the look, run the test with SHIPSIM_UPDATE_GOLDEN=1 in the environment, e.g.
+//   SHIPSIM_UPDATE_GOLDEN=1 build/tests/render/test_render --gtest_filter='Golden*'
+// and inspect and commit the new PNGs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "render/image.hpp"
+#include "render/plot.hpp"
+#include "render/renderer.hpp"
+#include "render/sequence.hpp"
+#include "render/synthetic.hpp"
+
+namespace {
+
+using render::CameraKind;
+using render::FrameState;
+using render::Image;
+using render::Renderer;
+using render::RenderSettings;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kW = 320, kH = 180;
+
+// The fixed synthetic snapshot every image test draws: a 2000-triangle hull near the starboard bank.
+const render::RunHistory& run() {
+  static const render::RunHistory r = render::synthetic_run(2000);
+  return r;
+}
+const std::vector<FrameState>& states() {
+  static const std::vector<FrameState> s = render::synthetic_states(run(), 121, 1.0);
+  return s;
+}
+
+RenderSettings small(CameraKind kind) {
+  RenderSettings s;
+  s.width_px = kW;
+  s.height_px = kH;
+  s.camera.kind = kind;
+  return s;
+}
+
+// One renderer for the whole executable: context creation and llvmpipe's shader compilation cost ~1 s.
+Renderer& shared_renderer() {
+  static std::unique_ptr<Renderer> r = [] {
+    auto p = std::make_unique<Renderer>(small(CameraKind::kChase));
+    p->set_run(run());
+    return p;
+  }();
+  return *r;
+}
+
+Image draw(const RenderSettings& s, const FrameState& f) {
+  Renderer& r = shared_renderer();
+  r.set_settings(s);
+  return r.render(f);
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("shipsim_test_render_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int differing_pixels(const Image& a, const Image& b, int tolerance = 0) {
+  int n = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const auto* p = a.pixel(x, y);
+      const auto* q = b.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        if (std::abs(p[c] - q[c]) > tolerance) {
+          ++n;
+          break;
+        }
+      }
+    }
+  }
+  return n;
+}
+
+// ---- Golden images
+// -------------------------------------------------------------------------------------------
+
+// 99 % of channel values within 2 of the stored image (Drake's render-test tolerance): llvmpipe builds may
+// round a few edge pixels differently; a changed camera, colour or geometry moves far more than 1 %.
+void check_golden(CameraKind kind) {
+  const Image image = draw(small(kind), states()[100]);
+  const std::filesystem::path golden =
+      std::filesystem::path(SHIPSIM_RENDER_GOLDEN_DIR) / (std::string(render::camera_name(kind)) + ".png");
+  if (std::getenv("SHIPSIM_UPDATE_GOLDEN") != nullptr) {
+    render::write_png(image, golden);
+    GTEST_SKIP() << "golden image rewritten: " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " missing: run with SHIPSIM_UPDATE_GOLDEN=1";
+  const Image expected = render::read_png(golden);
+  ASSERT_EQ(expected.width, kW);
+  ASSERT_EQ(expected.height, kH);
+  const double within = render::fraction_within(image, expected, 2);
+  if (within < 0.99) render::write_png(image, std::filesystem::temp_directory_path() / golden.filename());
+  EXPECT_GE(within, 0.99) << "the actual image is in " << std::filesystem::temp_directory_path();
+}
+
+TEST(Golden, TopDown) { check_golden(CameraKind::kTopDown); }
+TEST(Golden, Chase) { check_golden(CameraKind::kChase); }
+TEST(Golden, CrossSection) { check_golden(CameraKind::kCrossSection); }
+
+// ---- Content that a blank frame cannot fake
+// -------------------------------------------------------------------
+
+// The pixels the hull changes lie inside the projected bounding box of its mesh and fill most of it.
+void check_hull_box(CameraKind kind) {
+  RenderSettings s = small(kind);
+  s.draw_hud = false;
+  s.draw_forces = false;
+  s.draw_markers = false;
+  const FrameState& f = states()[60];
+  const Image with = draw(s, f);
+  s.draw_hull = false;
+  const Image without = draw(s, f);
+
+  // Projected box of the body-frame bounding box's corners.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& p : run().hull.mesh.positions_m) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(f.pose.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(f.pose.pitch_rad, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(f.pose.roll_rad, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  double bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                 (c & 4) ? hi.z() : lo.z());
+    const auto px = shared_renderer().project(f, f.pose.position_m + R * corner);
+    ASSERT_TRUE(px.has_value());
+    bx0 = std::min(bx0, px->x()), bx1 = std::max(bx1, px->x());
+    by0 = std::min(by0, px->y()), by1 = std::max(by1, px->y());
+  }
+  int mx0 = kW, my0 = kH, mx1 = -1, my1 = -1, count = 0, outside = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const auto* p = with.pixel(x, y);
+      const auto* q = without.pixel(x, y);
+      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) <= 6) continue;
+      ++count;
+      mx0 = std::min(mx0, x), mx1 = std::max(mx1, x), my0 = std::min(my0, y), my1 = std::max(my1, y);
+      // One pixel of slack for anti-aliased edges.
+      if (x < bx0 - 1.5 || x > bx1 + 1.5 || y < by0 - 1.5 || y > by1 + 1.5) ++outside;
+    }
+  }
+  ASSERT_GT(count, 50) << "the hull changed almost nothing";
+  EXPECT_EQ(outside, 0) << "hull pixels outside its projected box [" << bx0 << ", " << bx1 << "] x [" << by0
+                        << ", " << by1 << "]";
+  // The silhouette spans most of the box in both directions (a box of corners is larger than the hull).
+  EXPECT_GT(mx1 - mx0 + 1, 0.7 * (std::min(bx1, kW - 1.0) - std::max(bx0, 0.0)));
+  EXPECT_GT(my1 - my0 + 1, 0.5 * (std::min(by1, kH - 1.0) - std::max(by0, 0.0)));
+}
+
+TEST(Content, HullInsideProjectedBoxTopDown) { check_hull_box(CameraKind::kTopDown); }
+TEST(Content, HullInsideProjectedBoxChase) { check_hull_box(CameraKind::kChase); }
+
+// The HUD draws real text inside its panel: light pixels appear there, and different numbers give different
+// text.
+TEST(Content, HudTextRegionHasText) {
+  RenderSettings s = small(CameraKind::kChase);
+  FrameState f = states()[20];
+  f.event_text.clear();
+  const Image with = draw(s, f);
+  const render::PixelRect rect = shared_renderer().last_hud_rect();
+  ASSERT_GT(rect.width, 40);
+  ASSERT_GT(rect.height, 40);
+  int light = 0;
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      const auto* p = with.pixel(x, y);
+      if (p[0] > 190 && p[1] > 190 && p[2] > 190) ++light;
+    }
+  }
+  // Seven lines of 9-pixel text: hundreds of glyph pixels; the dark panel itself has none.
+  EXPECT_GT(light, 150);
+  f.time_s = 98765.4;
+  const Image later = draw(s, f);
+  EXPECT_GT(differing_pixels(with, later), 10) << "changing the time did not change the HUD";
+  s.draw_hud = false;
+  const Image without = draw(s, f);
+  EXPECT_EQ(shared_renderer().last_hud_rect().width, 0);
+  // Every pixel the HUD changes lies in its panel, except the camera label at the bottom left.
+  int stray = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const bool in_panel = x >= rect.x && x < rect.x + rect.width && y >= rect.y && y < rect.y + rect.height;
+      const bool in_label = x < kW / 4 && y > kH - 20;
+      const auto* p = later.pixel(x, y);
+      const auto* q = without.pixel(x, y);
+      if (!in_panel && !in_label && (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])) ++stray;
+    }
+  }
+  EXPECT_EQ(stray, 0);
+}
+
+// Heel shows in the cross-section view: 10 degrees of roll moves many pixels, and mirrored rolls differ.
+TEST(Content, CrossSectionShowsHeel) {
+  RenderSettings s = small(CameraKind::kCrossSection);
+  s.draw_hud = false;
+  FrameState f = states()[60];
+  f.pose.roll_rad = 0.0;
+  const Image upright = draw(s, f);
+  f.pose.roll_rad = 10.0 * kPi / 180.0;
+  const Image heeled = draw(s, f);
+  f.pose.roll_rad = -10.0 * kPi / 180.0;
+  const Image heeled_port = draw(s, f);
+  EXPECT_GT(differing_pixels(upright, heeled, 6), kW * kH / 100);
+  EXPECT_GT(differing_pixels(heeled, heeled_port, 6), kW * kH / 100);
+}
+
+// Squat shows too: sinking G by 3 m moves the hull down in the section view.
+TEST(Content, CrossSectionShowsSinkage) {
+  RenderSettings s = small(CameraKind::kCrossSection);
+  s.draw_hud = false;
+  FrameState f = states()[60];
+  const Image before = draw(s, f);
+  f.pose.position_m.z() += 3.0;
+  const Image after = draw(s, f);
+  EXPECT_GT(differing_pixels(before, after, 6), kW * kH / 200);
+}
+
+// Every camera renders something other than a uniform frame.
+TEST(Content, EveryCameraDrawsAScene) {
+  for (CameraKind kind : {CameraKind::kTopDown, CameraKind::kChase, CameraKind::kBankSide,
+                          CameraKind::kBridge, CameraKind::kCrossSection}) {
+    RenderSettings s = small(kind);
+    s.draw_hud = false;
+    const Image image = draw(s, states()[100]);
+    s.draw_hull = false;
+    const Image bare = draw(s, states()[100]);
+    EXPECT_GT(differing_pixels(image, bare, 6), 30)
+        << render::camera_name(kind) << ": the hull is not in view";
+  }
+}
+
+// ---- Determinism
+// ---------------------------------------------------------------------------------------------
+
+TEST(Determinism, SameSequenceGivesIdenticalPngs) {
+  const auto dir = temp_dir("determinism");
+  std::vector<std::string> first;
+  for (int pass = 0; pass < 2; ++pass) {
+    // A fresh renderer each pass: nothing carried over between the two.
+    Renderer r(small(CameraKind::kChase));
+    r.set_run(run());
+    for (int k : {10, 60, 110}) {
+      const auto path = dir / ("pass" + std::to_string(pass) + "_" + std::to_string(k) + ".png");
+      render::write_png(r.render(states()[static_cast<std::size_t>(k)]), path);
+      const std::string bytes = read_file(path);
+      ASSERT_GT(bytes.size(), 1000u);
+      if (pass == 0) {
+        first.push_back(bytes);
+      } else {
+        EXPECT_EQ(bytes, first[static_cast<std::size_t>(k == 10 ? 0 : k == 60 ? 1 : 2)]) << "frame " << k;
+      }
+    }
+  }
+}
+
+// ---- Sequences and MP4
+// ---------------------------------------------------------------------------------------
+
+TEST(Sequence, ResampleInterpolatesAndTimeLapses) {
+  std::vector<FrameState> in(2);
+  in[0].time_s = 0.0;
+  in[1].time_s = 1.0;
+  in[1].pose.position_m.x() = 10.0;
+  in[0].pose.yaw_rad = kPi - 0.1;  // across the +-pi seam: the short way is through pi
+  in[1].pose.yaw_rad = -kPi + 0.1;
+  const auto out = render::resample(in, 4.0, 1.0);
+  ASSERT_EQ(out.size(), 5u);
+  EXPECT_DOUBLE_EQ(out[1].time_s, 0.25);
+  EXPECT_NEAR(out[1].pose.position_m.x(), 2.5, 1e-12);
+  EXPECT_NEAR(out[2].pose.yaw_rad, kPi, 1e-12);
+  // Speedup 2: half as many frames over the same simulated time.
+  EXPECT_EQ(render::resample(in, 4.0, 2.0).size(), 3u);
+  EXPECT_THROW(render::resample(in, 0.0, 1.0), std::invalid_argument);
+}
+
+TEST(Sequence, Mp4HasExpectedFramesAndSize) {
+  if (render::find_executable("ffprobe").empty()) GTEST_FAIL() << "ffprobe missing (Debian package ffmpeg)";
+  const auto dir = temp_dir("mp4");
+  std::vector<FrameState> in(states().begin() + 40, states().begin() + 42);  // t = 40 s .. 41 s
+  render::SequenceSettings seq;
+  seq.fps = 10.0;
+  seq.write_png_frames = false;
+  int calls = 0, last_done = 0;
+  const auto report = render::render_sequence(shared_renderer(), in, dir, seq, [&](int done, int total) {
+    ++calls;
+    last_done = done;
+    EXPECT_EQ(total, 11);
+  });
+  shared_renderer().set_settings(small(CameraKind::kChase));
+  ASSERT_TRUE(report.mp4_written) << report.mp4_error;
+  EXPECT_EQ(report.frame_count, 11);
+  EXPECT_EQ(calls, 11);
+  EXPECT_EQ(last_done, 11);
+  EXPECT_TRUE(std::filesystem::exists(report.poster_path));
+  const std::string command =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 '" +
+      report.mp4_path.string() + "'";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[256] = {};
+  ASSERT_NE(std::fgets(line, sizeof line, pipe), nullptr);
+  EXPECT_EQ(pclose(pipe), 0);
+  std::string text(line);
+  text.erase(text.find_last_not_of("\r\n") + 1);
+  EXPECT_EQ(text, "h264,320,180,yuv420p,11");
+}
+
+TEST(Sequence, MissingFfmpegStillWritesPngs) {
+  const auto dir = temp_dir("noffmpeg");
+  std::vector<FrameState> in(states().begin() + 40, states().begin() + 41);
+  in[0].time_s = 0.0;
+  in.push_back(in[0]);
+  in[1].time_s = 0.2;
+  render::SequenceSettings seq;
+  seq.fps = 10.0;
+  seq.ffmpeg = "/nonexistent/ffmpeg";
+  const auto report = render::render_sequence(shared_renderer(), in, dir, seq);
+  EXPECT_FALSE(report.mp4_written);
+  EXPECT_NE(report.mp4_error.find("ffmpeg not found"), std::string::npos) << report.mp4_error;
+  EXPECT_EQ(report.frame_count, 3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame_00000.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame_00002.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame_00003.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "render.mp4"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "poster.png"));
+}
+
+TEST(Sequence, FfmpegFailureIsReported) {
+  const auto dir = temp_dir("ffmpegfail");
+  std::vector<FrameState> in(states().begin() + 40, states().begin() + 41);
+  render::SequenceSettings seq;
+  seq.write_png_frames = false;
+  seq.ffmpeg = "false";  // exits 1 at once
+  const auto report = render::render_sequence(shared_renderer(), in, dir, seq);
+  EXPECT_FALSE(report.mp4_written);
+  EXPECT_FALSE(report.mp4_error.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir / "render.mp4"));
+}
+
+// ---- Images and errors
+// ---------------------------------------------------------------------------------------
+
+TEST(Image, PngRoundTripAndErrors) {
+  Image img(7, 5);
+  for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<std::uint8_t>(i * 37);
+  const auto dir = temp_dir("png");
+  render::write_png(img, dir / "a.png");
+  const Image back = render::read_png(dir / "a.png");
+  EXPECT_EQ(back.width, 7);
+  EXPECT_EQ(back.height, 5);
+  EXPECT_EQ(back.rgb, img.rgb);
+  EXPECT_DOUBLE_EQ(render::fraction_within(img, back, 0), 1.0);
+  try {
+    render::write_png(img, dir / "missing_dir" / "b.png");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing_dir"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(render::read_png(dir / "nothing.png"), std::runtime_error);
+}
+
+TEST(Errors, BadInputIsNamed) {
+  EXPECT_THROW(render::parse_camera("sideways"), std::invalid_argument);
+  EXPECT_EQ(render::parse_camera("section"), CameraKind::kCrossSection);
+  render::RunHistory bad = run();
+  bad.canal.meshes[0].triangles[0][1] = 1000000;
+  try {
+    shared_renderer().set_run(bad);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("port bank"), std::string::npos) << e.what();
+  }
+  shared_renderer().set_run(run());
+  RenderSettings s;
+  s.font_path = "/nonexistent/font.ttf";
+  EXPECT_THROW(Renderer r(s), std::runtime_error);
+}
+
+// ---- Plots
+// ---------------------------------------------------------------------------------------------------
+
+std::vector<render::PlotRun> three_runs() {
+  std::vector<render::PlotRun> runs;
+  const render::Rgba colours[3] = {{1, 0, 0, 1}, {0, 0.6f, 0, 1}, {0, 0, 1, 1}};
+  for (int i = 0; i < 3; ++i) {
+    render::PlotRun r;
+    r.label = "y0/B = " + std::to_string(0.2 * (i + 1)).substr(0, 3);
+    r.colour = colours[i];
+    for (int k = 0; k <= 200; ++k) {
+      const double t = k * 5.0;
+      r.t_s.push_back(t);
+      r.x_m.push_back(4.116 * t);
+      r.y_m.push_back(10.0 * (i + 1) + 0.00005 * t * t * (i + 1));
+      r.psi_rad.push_back(0.0001 * t * (i + 1));
+      r.v_m_s.push_back(0.01 * (i + 1));
+      r.r_rad_s.push_back(0.0001 * (i + 1));
+      r.delta_rad.push_back(0.0);
+    }
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+render::CanalPlan plan() {
+  render::CanalPlan c;
+  c.walls.push_back({"port wall", {{-100, -120}, {5000, -120}}, {}, 1});
+  c.walls.push_back({"starboard wall", {{-100, 120}, {5000, 120}}, {}, 1});
+  c.limit_lines.push_back({"limit", {{-100, 70}, {5000, 70}}, {}, 1});
+  c.centreline = render::Polyline{"axis", {{-100, 0}, {5000, 0}}, {}, 1};
+  return c;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Plot, TrackSvgHasOnePathPerRun) {
+  render::TrackPlotSettings s;
+  s.ship_length_m = 300.0;
+  s.ship_breadth_m = 50.0;
+  s.title = "test";
+  const std::string svg = render::track_plot_svg(plan(), three_runs(), s);
+  EXPECT_EQ(count(svg, "class=\"track\""), 3u);
+  EXPECT_EQ(count(svg, "class=\"wall\""), 2u);
+  EXPECT_EQ(count(svg, "class=\"limit\""), 1u);
+  // Outlines every L: x runs 0 .. 4116 m, so 14 per run.
+  EXPECT_EQ(count(svg, "class=\"outline\""), 3u * 14u);
+  const auto dir = temp_dir("plot");
+  render::write_text_file(svg, dir / "track.svg");
+  EXPECT_EQ(read_file(dir / "track.svg"), svg);
+}
+
+TEST(Plot, TrackPngHasTrackPixelsWhereTheTrackMaps) {
+  render::TrackPlotSettings s;
+  s.ship_length_m = 300.0;
+  s.ship_breadth_m = 50.0;
+  s.outline_every_lengths = 0.0;  // outlines would share the runs' colours
+  const auto runs = three_runs();
+  const Image img = render::track_plot_image(plan(), runs, s);
+  const render::PlotMapping m = render::track_plot_mapping(plan(), runs, s);
+  ASSERT_EQ(img.width, s.width_px);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const render::Rgba c = *runs[i].colour;
+    for (std::size_t k : {20u, 100u, 180u}) {
+      const Eigen::Vector2d p = m.to_pixel(runs[i].x_m[k], runs[i].y_m[k]);
+      ASSERT_GE(p.x(), 0.0);
+      ASSERT_LT(p.x(), img.width);
+      // The run's colour within a pixel of the mapped point.
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy) {
+        for (int dx = -1; dx <= 1 && !found; ++dx) {
+          const auto* q = img.pixel(static_cast<int>(p.x()) + dx, static_cast<int>(p.y()) + dy);
+          found = std::abs(q[0] - c.r * 255) < 40 && std::abs(q[1] - c.g * 255) < 40 &&
+                  std::abs(q[2] - c.b * 255) < 40;
+        }
+      }
+      EXPECT_TRUE(found) << "run " << i << " point " << k << " at pixel " << p.transpose();
+    }
+  }
+  // And the background far from every line is white.
+  const Eigen::Vector2d empty = m.to_pixel(2000.0, -60.0);
+  const auto* q = img.pixel(static_cast<int>(empty.x()), static_cast<int>(empty.y()));
+  EXPECT_EQ(q[0] + q[1] + q[2], 3 * 255);
+}
+
+TEST(Plot, TimeSeriesHasAPanelPerQuantity) {
+  auto runs = three_runs();
+  render::TimeSeriesSettings s;
+  s.ship_breadth_m = 50.0;
+  const std::string svg = render::timeseries_svg(runs, s);
+  EXPECT_EQ(count(svg, "class=\"series\""), 3u * 5u);
+  for (auto& r : runs) r.v_m_s.clear();
+  EXPECT_EQ(count(render::timeseries_svg(runs, s), "class=\"series\""), 3u * 4u);
+  const Image img = render::timeseries_image(runs, s);
+  EXPECT_EQ(img.height, s.height_px);
+  runs[1].y_m.pop_back();
+  EXPECT_THROW(render::timeseries_svg(runs, s), std::invalid_argument);
+}
+
+}  // namespace
