@@ -74,6 +74,22 @@ TrajectorySample sample_of(const ReferenceState& s, double rudder_rad, const Wal
   return out;
 }
 
+// The body-frame accelerations u', v', r' (Matsumura 1977 eqs. 7-9, surge held: u' = r v); position rates
+// zero.
+ReferenceState accelerations(const DimensionalDerivatives& d, const ReferenceState& s, double rudder_rad,
+                             const WallForce& wall) noexcept {
+  ReferenceState rate;
+  rate.t_s = 1.0;
+  rate.surge_m_s = s.yaw_rate_rad_s * s.sway_m_s;
+  rate.sway_m_s = (d.Y_v_N_s_per_m * s.sway_m_s + d.Y_r_minus_mu_N_s * s.yaw_rate_rad_s +
+                   d.Y_delta_N_per_rad * rudder_rad + wall.sway_force_N) /
+                  d.m_minus_Yvdot_kg;
+  rate.yaw_rate_rad_s = (d.N_v_N_s * s.sway_m_s + d.N_r_N_m_s * s.yaw_rate_rad_s +
+                         d.N_delta_N_m_per_rad * rudder_rad + wall.yaw_moment_N_m) /
+                        d.Iz_minus_Nrdot_kg_m2;
+  return rate;
+}
+
 }  // namespace
 
 const char* to_string(StopReason reason) {
@@ -114,20 +130,10 @@ double ReferenceModel::counter_rudder_rad(const ReferenceState& state, const Wal
 
 ReferenceState ReferenceModel::rates(const ReferenceState& s, double rudder_rad,
                                      const WallForce& wall) const noexcept {
-  const DimensionalDerivatives& d = derivatives_;
+  ReferenceState rate = accelerations(derivatives_, s, rudder_rad, wall);
+  // Earth-frame kinematics (eqs. 13-15).
   const double cos_psi = std::cos(s.heading_rad);
   const double sin_psi = std::sin(s.heading_rad);
-  ReferenceState rate;
-  rate.t_s = 1.0;
-  // Matsumura 1977 eqs. 7-9 (surge held: u' = r v).
-  rate.surge_m_s = s.yaw_rate_rad_s * s.sway_m_s;
-  rate.sway_m_s = (d.Y_v_N_s_per_m * s.sway_m_s + d.Y_r_minus_mu_N_s * s.yaw_rate_rad_s +
-                   d.Y_delta_N_per_rad * rudder_rad + wall.sway_force_N) /
-                  d.m_minus_Yvdot_kg;
-  rate.yaw_rate_rad_s = (d.N_v_N_s * s.sway_m_s + d.N_r_N_m_s * s.yaw_rate_rad_s +
-                         d.N_delta_N_m_per_rad * rudder_rad + wall.yaw_moment_N_m) /
-                        d.Iz_minus_Nrdot_kg_m2;
-  // Earth-frame kinematics (eqs. 13-15).
   rate.x_m = s.surge_m_s * cos_psi - s.sway_m_s * sin_psi;
   rate.y_m = s.surge_m_s * sin_psi + s.sway_m_s * cos_psi;
   rate.heading_rad = s.yaw_rate_rad_s;
@@ -166,7 +172,7 @@ ReferenceState reference_step(const ReferenceModel& model, const ReferenceState&
       return add_scaled(s, model.rates(s, rudder_rad, wall), dt_s);
     case IntegrationScheme::kPaperEuler: {
       // Velocities first, then positions and heading from the new velocities at the old heading.
-      const ReferenceState rate = model.rates(s, rudder_rad, wall);
+      const ReferenceState rate = accelerations(model.derivatives(), s, rudder_rad, wall);
       ReferenceState out = s;
       out.t_s = s.t_s + dt_s;
       out.surge_m_s = s.surge_m_s + dt_s * rate.surge_m_s;
