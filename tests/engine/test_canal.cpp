@@ -107,6 +107,26 @@ TEST(CanalGeometry, ContinuousAcrossJoints) {
   }
 }
 
+// A stale segment hint (the far end of the canal) still finds the right segment; the hint is updated.
+TEST(CanalGeometry, StaleHintFallsBackToSearch) {
+  engine::CanalConfig c = rectangular(0.0, 240.0, 20.0);
+  c.segments = {engine::CanalSegment::straight(800.0), engine::CanalSegment::arc(1500.0, 20.0 * kDeg),
+                engine::CanalSegment::straight(800.0), engine::CanalSegment::arc(1500.0, -40.0 * kDeg),
+                engine::CanalSegment::straight(800.0)};
+  const engine::CanalGeometry canal(c);
+  std::size_t hint = 4;
+  const engine::CanalLocation loc = canal.locate({300.0, -20.0}, hint);
+  EXPECT_EQ(hint, 0u);
+  EXPECT_NEAR(loc.station_m, 300.0, 1e-12);
+  EXPECT_NEAR(loc.offset_m, -20.0, 1e-12);
+  // Walking the whole axis with one hint reproduces every station.
+  for (double s = 0.0; s <= canal.length_m(); s += 37.0) {
+    const engine::CanalLocation l = canal.locate(canal.point_at_m(s, 55.0), hint);
+    ASSERT_NEAR(l.station_m, s, 1e-9);
+    ASSERT_NEAR(l.offset_m, 55.0, 1e-9);
+  }
+}
+
 // 20 km of straight canal: a point near the far end is located to 1e-6 m (double precision, no accumulation).
 TEST(CanalGeometry, LongStraightKeepsMicrometres) {
   engine::CanalConfig c = rectangular(20000.0, 300.0, 20.0);
@@ -363,6 +383,65 @@ TEST(CanalBodies, BoxRestsOnBedAndHitsStarboardBank) {
   EXPECT_FALSE(bodies.classify(&box).has_value());
   world.removeRigidBody(&box);
   bodies.remove_from_world();
+}
+
+// Bullet on a curve: a box on the bed of a starboard arc (R = 1000 m), pushed radially outwards (to port),
+// comes to rest against the port bank at the outer wall radius minus its half-size. The outer wall is built
+// of chords 0.01 rad apart, so it stands inside the true circle by at most R_wall (1 - cos 0.005) = 1.4 cm
+// (the tolerance).
+TEST(CanalBodies, BoxStopsAtOuterBankOfArc) {
+  engine::CanalConfig c = rectangular(0.0, 100.0, 20.0);
+  c.segments = {engine::CanalSegment::arc(1000.0, 30.0 * kDeg)};
+  const engine::CanalGeometry canal(c);
+  engine::CanalBodyOptions options;
+  options.pieces.arc_max_angle_rad = 0.01;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher(&configuration);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+  // Declared after the world, so destroyed (and removed from it) first.
+  engine::CanalBodies bodies(canal, options);
+  EXPECT_EQ(bodies.piece_count(engine::CanalPart::port_bank),
+            53);  // ceil(0.5236 / 0.01) pieces, one convex each
+  world.setGravity(btVector3(0, 0, 9.81));
+  bodies.add_to_world(world);
+  // Start at 15 deg along the arc, on the axis, resting height; the box is aligned with the axis there.
+  const double s0 = 1000.0 * 15.0 * kDeg;
+  const Eigen::Vector2d p0 = canal.point_at_m(s0, 0.0);
+  const double heading = canal.axis_heading_rad(s0);
+  btBoxShape shape(btVector3(1.0, 1.0, 1.0));
+  btVector3 inertia(0, 0, 0);
+  shape.calculateLocalInertia(100.0, inertia);
+  btTransform start;
+  start.setIdentity();
+  start.setOrigin(btVector3(p0.x(), p0.y(), 18.9));
+  start.setRotation(btQuaternion(btVector3(0, 0, 1), heading));
+  btDefaultMotionState motion(start);
+  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia));
+  box.setActivationState(DISABLE_DEACTIVATION);
+  box.setAngularFactor(btVector3(0, 0, 0));  // keep it square to the wall
+  world.addRigidBody(&box);
+  const Eigen::Vector2d to_port = -Eigen::Vector2d(-std::sin(heading), std::cos(heading));
+  bool hit_port = false, hit_other_bank = false;
+  for (int k = 0; k < 1500; ++k) {
+    box.applyCentralForce(btVector3(2000.0 * to_port.x(), 2000.0 * to_port.y(), 0.0));
+    world.stepSimulation(1.0 / 120.0, 1, 1.0 / 120.0);
+    for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      if (m->getNumContacts() == 0) continue;
+      const auto part = bodies.classify(m->getBody0() == &box ? m->getBody1() : m->getBody0());
+      hit_port = hit_port || part == engine::CanalPart::port_bank;
+      hit_other_bank = hit_other_bank || part == engine::CanalPart::starboard_bank;
+    }
+  }
+  EXPECT_TRUE(hit_port);
+  EXPECT_FALSE(hit_other_bank);
+  const btVector3 g = box.getWorldTransform().getOrigin();
+  const engine::CanalLocation loc = canal.locate({g.x(), g.y()});
+  EXPECT_NEAR(loc.offset_m, -(50.0 - 1.0), 0.015);
+  EXPECT_NEAR(g.z(), 19.0, 0.01);
+  world.removeRigidBody(&box);
 }
 
 }  // namespace

@@ -61,10 +61,11 @@ std::optional<std::string> validate(const CanalConfig& config);
 
 // Where an earth point lies relative to the canal axis.
 struct CanalLocation {
-  double station_m = 0.0;         // arc length along the axis of the foot point (m; < 0 before the start)
-  double offset_m = 0.0;          // lateral offset from the axis (m, + = starboard of the axis)
-  double axis_heading_rad = 0.0;  // axis heading at the foot point (rad)
-  std::size_t segment = 0;        // index of the segment holding the foot point
+  double station_m = 0.0;  // arc length along the axis of the foot point (m; < 0 before the start)
+  double offset_m = 0.0;   // lateral offset from the axis (m, + = starboard of the axis)
+  double axis_heading_rad =
+      0.0;                    // axis heading at the foot point (rad; continuous along the axis, not wrapped)
+  std::size_t segment = 0;    // index of the segment holding the foot point
   bool before_start = false;  // the point projects before the start: the first segment is extended straight
   bool beyond_end = false;    // the point projects past the end: the last segment is extended straight
 };
