@@ -298,4 +298,19 @@ ReferenceRunResult run_reference(const ReferenceModel& model, const ReferenceRun
   return result;
 }
 
+double navigable_offset_m(const ReferenceModel& model, const ReferenceRunSettings& base, double step_m) {
+  require_positive(step_m, "navigable_offset_m step_m");
+  ReferenceRunSettings settings = base;
+  settings.record_every = 0;
+  double navigable = -1.0;
+  for (int k = 0;; ++k) {
+    settings.start_offset_m = k * step_m;
+    if (settings.start_offset_m > model.limit_line_m()) break;
+    const StopReason reason = run_reference(model, settings).stop_reason;
+    if (reason != StopReason::kMaxDistance && reason != StopReason::kMaxTime) break;
+    navigable = settings.start_offset_m;
+  }
+  return navigable;
+}
+
 }  // namespace hydro

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -211,6 +212,38 @@ TEST(ReferenceIntegrator, BangBangSteeringHoldsTheTrackNear0_6B) {
     EXPECT_GE(r.sway_band_m, r.max_sway_m);
   }
   EXPECT_EQ(run_from(1.2, 8.0, SteeringMode::kBangBang).stop_reason, StopReason::kLimitLine);
+}
+
+TEST(ReferenceIntegrator, BangBangMaxSwayAbout0_6BInCanals4To8B) {
+  // Section 4-2: "for every b/B = 4.0 ... 8.0 the maximum sway is about 0.6 B" under STEER with 7.5 deg.
+  for (const double width : {4.0, 4.8, 5.0, 6.0, 7.0, 8.0}) {
+    ReferenceModelSettings ms;
+    ms.width_over_beam = width;
+    const ReferenceModel model(ms, knots_to_m_s(8.0));
+    ReferenceRunSettings s;
+    s.start_offset_m = 0.6 * kB;
+    s.steering.mode = SteeringMode::kBangBang;
+    s.max_distance_m = 50.0 * kL;
+    s.max_time_s = std::numeric_limits<double>::infinity();
+    s.record_every = 0;
+    const ReferenceRunResult r = run_reference(model, s);
+    EXPECT_EQ(r.stop_reason, StopReason::kMaxDistance) << "b/B = " << width;
+    EXPECT_NEAR(r.max_sway_m / kB, 0.6, 0.05) << "b/B = " << width;
+  }
+}
+
+TEST(ReferenceIntegrator, CounterRudderNavigableLimitIs0_8B) {
+  // Section 3-3-2: with counter-rudder the navigable limit of the b/B 4.8 canal is about y/B = 0.8 (grid 0.2
+  // B).
+  const ReferenceModel model(ReferenceModelSettings{}, knots_to_m_s(8.0));
+  ReferenceRunSettings s;
+  s.steering.mode = SteeringMode::kCounterRudder;
+  s.max_distance_m = 50.0 * kL;
+  s.max_time_s = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(navigable_offset_m(model, s, 0.2 * kB), 0.8 * kB, 1e-9);
+  // Without steering no offset is navigable for 50 L, not even the centre line's neighbours.
+  s.steering.mode = SteeringMode::kFixed;
+  EXPECT_NEAR(navigable_offset_m(model, s, 0.2 * kB), 0.0, 1e-9);
 }
 
 TEST(ReferenceIntegrator, SteerRuleHeadingFirstThenDisplacement) {

@@ -162,4 +162,11 @@ ReferenceState reference_step(const ReferenceModel& model, const ReferenceState&
 // 0, a non-finite start). The only allocation is the trajectory buffer, reserved before the loop.
 ReferenceRunResult run_reference(const ReferenceModel& model, const ReferenceRunSettings& settings);
 
+// Navigable offset (section 4-2): the largest start offset y0 = k step_m (k = 0, 1, 2, ...; m, starboard of
+// the axis) such that the runs from every grid offset 0 ... y0 end by max_distance_m or max_time_s, not at
+// the limit line, the yaw-rate limit or a fault. `base` gives the steering, scheme, step and passage; its
+// start offset is replaced and nothing is recorded. Returns -1 when even the centre line fails. Precondition:
+// step_m > 0.
+double navigable_offset_m(const ReferenceModel& model, const ReferenceRunSettings& base, double step_m);
+
 }  // namespace hydro
