@@ -1,4 +1,11 @@
 # The assets library: hull meshes (generated, imported, exported), mesh checks and hydrostatics.
-add_library(assets INTERFACE)
-target_include_directories(assets INTERFACE include)
-target_link_libraries(assets INTERFACE hydro Eigen3::Eigen)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+add_library(assets
+  src/mesh_checks.cpp
+  src/hydrostatics.cpp
+  src/hull_generator.cpp
+  src/mesh_io.cpp
+)
+target_include_directories(assets PUBLIC include)
+target_link_libraries(assets PUBLIC hydro Eigen3::Eigen PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)
+shipsim_warnings(assets)

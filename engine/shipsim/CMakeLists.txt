@@ -5,8 +5,10 @@ add_executable(shipsim
   command.cpp
   cmd_indices.cpp
   cmd_kappa.cpp
+  cmd_hull.cpp
 )
 target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
+target_link_libraries(shipsim PRIVATE assets)
 shipsim_warnings(shipsim)
 # The executable lands at the top of the build folder: build/shipsim.
 set_target_properties(shipsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,462 @@
+#include "assets/mesh_io.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <system_error>
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <Eigen/Geometry>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
+
+namespace assets {
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+std::string fmt(double value, int precision = 4) {
+  std::ostringstream out;
+  out << std::setprecision(precision) << value;
+  return out.str();
+}
+
+// The whole file as bytes (only used for the cheap header scans).
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::uint32_t read_u32(const char* bytes) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes, 4);  // little-endian hosts only (x86-64, aarch64)
+  return v;
+}
+
+long long gltf_triangles(const nlohmann::json& gltf) {
+  if (!gltf.contains("meshes") || !gltf.contains("accessors")) return 0;
+  const auto& accessors = gltf["accessors"];
+  long long triangles = 0;
+  for (const auto& mesh : gltf["meshes"]) {
+    if (!mesh.contains("primitives")) continue;
+    for (const auto& prim : mesh["primitives"]) {
+      if (prim.value("mode", 4) != 4) continue;  // 4 = TRIANGLES
+      long long count = 0;
+      if (prim.contains("indices")) {
+        count = accessors.at(prim["indices"].get<std::size_t>()).value("count", 0LL);
+      } else if (prim.contains("attributes") && prim["attributes"].contains("POSITION")) {
+        count = accessors.at(prim["attributes"]["POSITION"].get<std::size_t>()).value("count", 0LL);
+      }
+      triangles += count / 3;
+    }
+  }
+  return triangles;
+}
+
+constexpr std::array<std::pair<double, const char*>, 6> kUnitScales{{
+    {1.0, "metres"},
+    {0.001, "millimetres"},
+    {0.01, "centimetres"},
+    {0.0254, "inches"},
+    {0.3048, "feet"},
+    {1000.0, "kilometres"},
+}};
+
+}  // namespace
+
+Axis parse_axis(const std::string& text) {
+  const std::string t = lower(text);
+  if (t == "+x" || t == "x") return Axis::kPosX;
+  if (t == "-x") return Axis::kNegX;
+  if (t == "+y" || t == "y") return Axis::kPosY;
+  if (t == "-y") return Axis::kNegY;
+  if (t == "+z" || t == "z") return Axis::kPosZ;
+  if (t == "-z") return Axis::kNegZ;
+  throw std::invalid_argument("axis '" + text + "' is not one of +x, -x, +y, -y, +z, -z");
+}
+
+std::string axis_name(Axis axis) {
+  switch (axis) {
+    case Axis::kPosX:
+      return "+x";
+    case Axis::kNegX:
+      return "-x";
+    case Axis::kPosY:
+      return "+y";
+    case Axis::kNegY:
+      return "-y";
+    case Axis::kPosZ:
+      return "+z";
+    case Axis::kNegZ:
+      return "-z";
+  }
+  return "?";
+}
+
+Eigen::Vector3d axis_vector(Axis axis) {
+  switch (axis) {
+    case Axis::kPosX:
+      return Eigen::Vector3d::UnitX();
+    case Axis::kNegX:
+      return -Eigen::Vector3d::UnitX();
+    case Axis::kPosY:
+      return Eigen::Vector3d::UnitY();
+    case Axis::kNegY:
+      return -Eigen::Vector3d::UnitY();
+    case Axis::kPosZ:
+      return Eigen::Vector3d::UnitZ();
+    case Axis::kNegZ:
+      return -Eigen::Vector3d::UnitZ();
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+Eigen::Matrix3d asset_to_hull_rotation(const AssetFrame& frame) {
+  const Eigen::Vector3d forward = axis_vector(frame.forward);
+  const Eigen::Vector3d down = -axis_vector(frame.up);
+  if (std::abs(forward.dot(down)) > 0.5)
+    throw std::invalid_argument("asset frame: up " + axis_name(frame.up) + " and forward " +
+                                axis_name(frame.forward) + " must be perpendicular axes");
+  Eigen::Matrix3d r;
+  r.row(0) = forward.transpose();              // hull x
+  r.row(1) = down.cross(forward).transpose();  // hull y = z x x
+  r.row(2) = down.transpose();                 // hull z
+  return r;
+}
+
+long long declared_triangle_count(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return -1;
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".stl") {
+    std::ifstream in(path, std::ios::binary);
+    char header[84] = {};
+    if (size >= 84 && in.read(header, 84)) {
+      const std::uint64_t n = read_u32(header + 80);
+      if (size == 84 + 50 * n) return static_cast<long long>(n);  // binary STL
+    }
+    // ASCII: count facets.
+    const std::string text = read_all(path);
+    if (text.compare(0, 5, "solid") != 0) return -1;
+    long long facets = 0;
+    for (std::size_t at = text.find("facet normal"); at != std::string::npos;
+         at = text.find("facet normal", at + 12))
+      ++facets;
+    return facets;
+  }
+  if (ext == ".ply") {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    for (int i = 0; i < 200 && std::getline(in, line); ++i) {
+      std::istringstream words(line);
+      std::string w0, w1;
+      long long n = -1;
+      words >> w0 >> w1 >> n;
+      if (w0 == "element" && w1 == "face" && n >= 0) return n;
+      if (w0 == "end_header") break;
+    }
+    return -1;
+  }
+  if (ext == ".obj") {
+    const std::string text = read_all(path);
+    long long triangles = 0;
+    std::size_t at = 0;
+    while (at < text.size()) {
+      const std::size_t end = std::min(text.find('\n', at), text.size());
+      if (end - at > 2 && text[at] == 'f' && (text[at + 1] == ' ' || text[at + 1] == '\t')) {
+        long long corners = 0;
+        bool in_word = false;
+        for (std::size_t k = at + 1; k < end; ++k) {
+          const bool space = std::isspace(static_cast<unsigned char>(text[k])) != 0;
+          if (!space && !in_word) ++corners;
+          in_word = !space;
+        }
+        triangles += std::max(0LL, corners - 2);
+      }
+      at = end + 1;
+    }
+    return triangles;
+  }
+  if (ext == ".glb" || ext == ".gltf") {
+    try {
+      std::string json_text;
+      if (ext == ".glb") {
+        std::ifstream in(path, std::ios::binary);
+        char header[20] = {};
+        if (!in.read(header, 20) || std::memcmp(header, "glTF", 4) != 0) return -1;
+        const std::uint32_t chunk_length = read_u32(header + 12);
+        if (std::memcmp(header + 16, "JSON", 4) != 0 || chunk_length > size) return -1;
+        json_text.resize(chunk_length);
+        if (!in.read(json_text.data(), chunk_length)) return -1;
+      } else {
+        json_text = read_all(path);
+      }
+      return gltf_triangles(nlohmann::json::parse(json_text));
+    } catch (const std::exception&) {
+      return -1;  // let assimp report what is wrong
+    }
+  }
+  return -1;
+}
+
+ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw MeshFileError("mesh file " + quoted(path) + " does not exist or is not a regular file");
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw MeshFileError("mesh file " + quoted(path) + " is empty");
+  if (options.frame.metres_per_unit <= 0 || !std::isfinite(options.frame.metres_per_unit))
+    throw MeshFileError("mesh file " + quoted(path) + ": metres_per_unit must be > 0, got " +
+                        fmt(options.frame.metres_per_unit));
+  Eigen::Matrix3d rotation;
+  try {
+    rotation = asset_to_hull_rotation(options.frame);
+  } catch (const std::invalid_argument& e) {
+    throw MeshFileError("mesh file " + quoted(path) + ": " + e.what());
+  }
+
+  // Refuse a file over the triangle limit before parsing it.
+  const long long declared = declared_triangle_count(path);
+  const auto too_many = [&](long long count) {
+    return MeshFileError("mesh file " + quoted(path) + " has " + std::to_string(count) +
+                         " triangles, over the limit of " + std::to_string(options.max_triangles) +
+                         " (raise ImportOptions::max_triangles: scene key mesh.max_triangles, CLI "
+                         "--max-triangles)");
+  };
+  if (declared > static_cast<long long>(options.max_triangles)) throw too_many(declared);
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_GenSmoothNormals | aiProcess_ForceGenNormals |
+                         aiProcess_PreTransformVertices | aiProcess_SortByPType |
+                         aiProcess_ValidateDataStructure;
+  const aiScene* scene = importer.ReadFile(path.string(), flags);
+  if (scene == nullptr)
+    throw MeshFileError("mesh file " + quoted(path) + " could not be read: " + importer.GetErrorString());
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0)
+    throw MeshFileError("mesh file " + quoted(path) + " contains no triangle mesh");
+
+  ImportedMesh out;
+  out.frame = options.frame;
+  out.source_meshes = scene->mNumMeshes;
+  TriangleMesh raw;
+  std::size_t triangles = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+    triangles += mesh->mNumFaces;
+    if (triangles > options.max_triangles) throw too_many(static_cast<long long>(triangles));
+    const auto base = static_cast<std::uint32_t>(raw.vertices_m.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      raw.vertices_m.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      raw.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  if (raw.triangles.empty()) throw MeshFileError("mesh file " + quoted(path) + " contains no triangles");
+  for (const auto& v : raw.vertices_m)
+    if (!v.allFinite()) throw MeshFileError("mesh file " + quoted(path) + " has a non-finite vertex");
+
+  out.asset_extent = bounds(raw).extent_m();
+  // Map into the hull frame once: rotate, scale, then place the origin.
+  for (auto& v : raw.vertices_m) v = options.frame.metres_per_unit * (rotation * v);
+  Eigen::Vector3d shift = options.frame.offset_m;
+  if (options.frame.origin == AssetFrame::Origin::kBoundingBox) {
+    const MeshBounds b = bounds(raw);
+    shift += Eigen::Vector3d(-0.5 * (b.min_m.x() + b.max_m.x()), -0.5 * (b.min_m.y() + b.max_m.y()),
+                             options.frame.draft_m - b.max_m.z());
+  }
+  for (auto& v : raw.vertices_m) v += shift;
+  out.mesh_H = options.weld ? weld_vertices(raw) : std::move(raw);
+  return out;
+}
+
+std::vector<std::string> check_imported_extents(const ImportedMesh& imported, const HullDimensions& dims,
+                                                double tolerance) {
+  std::vector<std::string> warnings = check_hull_extents(imported.mesh_H, dims, tolerance);
+  if (warnings.empty()) return warnings;
+  const Eigen::Vector3d e = imported.asset_extent;
+  const std::array<double, 3> wanted{dims.length_m, dims.breadth_m, dims.depth_m};
+  // Which asset axis spans L, B, D (a permutation) and which unit scale fits best.
+  std::array<int, 3> perm{0, 1, 2}, best_perm{0, 1, 2};
+  double best_error = std::numeric_limits<double>::infinity(), best_scale = 1.0;
+  const char* best_unit = "metres";
+  std::vector<std::pair<double, const char*>> scales(kUnitScales.begin(), kUnitScales.end());
+  scales.insert(scales.begin(), {imported.frame.metres_per_unit, "the declared scale"});
+  do {
+    for (const auto& [scale, unit] : scales) {
+      double error = 0;
+      for (int k = 0; k < 3; ++k)
+        if (wanted[k] > 0) error = std::max(error, std::abs(scale * e[perm[k]] - wanted[k]) / wanted[k]);
+      if (error < best_error - 1e-12) {
+        best_error = error;
+        best_perm = perm;
+        best_scale = scale;
+        best_unit = unit;
+      }
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  const char* axis_letter[3] = {"x", "y", "z"};
+  std::ostringstream msg;
+  msg << "asset extents " << fmt(e.x()) << " x " << fmt(e.y()) << " x " << fmt(e.z())
+      << " (asset units along its x, y, z), declared up " << axis_name(imported.frame.up) << ", forward "
+      << axis_name(imported.frame.forward) << ", metres_per_unit " << fmt(imported.frame.metres_per_unit)
+      << ": ";
+  if (best_error <= tolerance) {
+    msg << "the asset's " << axis_letter[best_perm[0]] << " axis fits L, its " << axis_letter[best_perm[1]]
+        << " axis B and its " << axis_letter[best_perm[2]] << " axis D";
+    msg << " at metres_per_unit " << fmt(best_scale) << " (" << best_unit << ", within "
+        << fmt(100 * best_error, 2) << " %): declare forward = +" << axis_letter[best_perm[0]] << " or -"
+        << axis_letter[best_perm[0]] << ", up = +" << axis_letter[best_perm[2]] << " or -"
+        << axis_letter[best_perm[2]] << ", metres_per_unit = " << fmt(best_scale);
+  } else {
+    msg << "no choice of axes and unit scale (m, mm, cm, inch, foot, km) makes the extents fit L, B, D "
+           "within "
+        << fmt(100 * tolerance, 2) << " % (best " << fmt(100 * best_error, 3)
+        << " %): the mesh may not be this ship";
+  }
+  warnings.push_back(msg.str());
+  return warnings;
+}
+
+MeshFormat format_from_path(const std::filesystem::path& path) {
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".obj") return MeshFormat::kObj;
+  if (ext == ".stl") return MeshFormat::kStlBinary;
+  if (ext == ".ply") return MeshFormat::kPlyBinary;
+  if (ext == ".glb") return MeshFormat::kGlb;
+  throw std::invalid_argument("mesh file " + quoted(path) + ": unknown extension '" + ext +
+                              "' (expected .obj, .stl, .ply or .glb)");
+}
+
+AssetFrame default_export_frame(MeshFormat format) {
+  return format == MeshFormat::kGlb ? AssetFrame::gltf() : AssetFrame::z_up();
+}
+
+void export_mesh(const TriangleMesh& mesh_H, const std::filesystem::path& path, MeshFormat format,
+                 const AssetFrame& frame) {
+  if (mesh_H.triangles.empty()) throw MeshFileError("export " + quoted(path) + ": the mesh has no triangles");
+  if (frame.metres_per_unit <= 0)
+    throw MeshFileError("export " + quoted(path) + ": metres_per_unit must be > 0");
+  Eigen::Matrix3d rotation;
+  try {
+    rotation = asset_to_hull_rotation(frame);
+  } catch (const std::invalid_argument& e) {
+    throw MeshFileError("export " + quoted(path) + ": " + e.what());
+  }
+  // Inverse map: p_asset = R^T (p_H - offset) / scale (R is orthonormal). Normals rotate with R^T.
+  const Eigen::Matrix3d to_asset = rotation.transpose();
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh_H);
+
+  // The scene owns everything allocated below (aiScene's destructor frees with delete/delete[]).
+  auto scene = std::make_unique<aiScene>();
+  scene->mRootNode = new aiNode();
+  scene->mRootNode->mName = "hull";
+  scene->mRootNode->mMeshes = new unsigned[1]{0};
+  scene->mRootNode->mNumMeshes = 1;
+  scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
+  scene->mNumMaterials = 1;
+  scene->mMeshes = new aiMesh* [1] { new aiMesh() };
+  scene->mNumMeshes = 1;
+  aiMesh* mesh = scene->mMeshes[0];
+  mesh->mName = "hull";
+  mesh->mMaterialIndex = 0;
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  const auto nv = static_cast<unsigned>(mesh_H.vertices_m.size());
+  mesh->mNumVertices = nv;
+  mesh->mVertices = new aiVector3D[nv];
+  mesh->mNormals = new aiVector3D[nv];
+  for (unsigned i = 0; i < nv; ++i) {
+    const Eigen::Vector3d p = to_asset * (mesh_H.vertices_m[i] - frame.offset_m) / frame.metres_per_unit;
+    const Eigen::Vector3d n = to_asset * normals[i];
+    mesh->mVertices[i] =
+        aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()), static_cast<ai_real>(p.z()));
+    mesh->mNormals[i] =
+        aiVector3D(static_cast<ai_real>(n.x()), static_cast<ai_real>(n.y()), static_cast<ai_real>(n.z()));
+  }
+  const auto nf = static_cast<unsigned>(mesh_H.triangles.size());
+  mesh->mNumFaces = nf;
+  mesh->mFaces = new aiFace[nf];
+  for (unsigned f = 0; f < nf; ++f) {
+    aiFace& face = mesh->mFaces[f];
+    face.mNumIndices = 3;
+    face.mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t index = mesh_H.triangles[f][k];
+      if (index >= nv) throw MeshFileError("export " + quoted(path) + ": triangle index beyond the vertices");
+      face.mIndices[k] = index;
+    }
+  }
+
+  const char* id = nullptr;
+  switch (format) {
+    case MeshFormat::kObj:
+      id = "objnomtl";
+      break;
+    case MeshFormat::kStlBinary:
+      id = "stlb";
+      break;
+    case MeshFormat::kStlAscii:
+      id = "stl";
+      break;
+    case MeshFormat::kPlyBinary:
+      id = "plyb";
+      break;
+    case MeshFormat::kGlb:
+      id = "glb2";
+      break;
+  }
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), id);
+  if (blob == nullptr)
+    throw MeshFileError("export " + quoted(path) + " failed: " + exporter.GetErrorString());
+  if (blob->next != nullptr)
+    throw MeshFileError("export " + quoted(path) + ": format '" + id + "' needs more than one file");
+
+  // Temporary file beside the target, then rename: the target is whole or untouched.
+  std::filesystem::path temp = path;
+  temp += ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw MeshFileError("export: cannot write " + quoted(temp));
+    out.write(static_cast<const char*>(blob->data), static_cast<std::streamsize>(blob->size));
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temp);
+      throw MeshFileError("export: writing " + quoted(temp) + " failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp);
+    throw MeshFileError("export: cannot rename " + quoted(temp) + " to " + quoted(path) + ": " +
+                        ec.message());
+  }
+}
+
+}  // namespace assets

@@ -1,0 +1,225 @@
+// Mesh files: export then import preserves the mesh in every format; bad files give clear errors; declared
+// axes and units that do not fit the particulars are caught with a message saying what fits.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "assets/hull_generator.hpp"
+#include "assets/hydrostatics.hpp"
+#include "assets/mesh_checks.hpp"
+#include "assets/mesh_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder under the system temp dir for one test.
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("shipsim_test_assets_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+assets::TriangleMesh small_hull() {
+  assets::HullMeshOptions options;
+  options.stations = 40;
+  return assets::generate_hull(assets::preset_particulars("ferry"), options).mesh_H;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string error_of(const fs::path& path, const assets::ImportOptions& options = {}) {
+  try {
+    assets::import_mesh(path, options);
+  } catch (const assets::MeshFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshIo, RoundTripPreservesVertexCountAndVolumeInEveryFormat) {
+  const auto dir = temp_dir("roundtrip");
+  const auto mesh = small_hull();
+  const double volume = assets::check_topology(mesh).signed_volume_m3;
+  const std::vector<std::pair<std::string, assets::MeshFormat>> formats{
+      {"hull.obj", assets::MeshFormat::kObj},
+      {"hull.stl", assets::MeshFormat::kStlBinary},
+      {"hull_ascii.stl", assets::MeshFormat::kStlAscii},
+      {"hull.ply", assets::MeshFormat::kPlyBinary},
+      {"hull.glb", assets::MeshFormat::kGlb}};
+  for (const auto& [name, format] : formats) {
+    const auto frame = assets::default_export_frame(format);
+    assets::export_mesh(mesh, dir / name, format, frame);
+    EXPECT_FALSE(fs::exists(dir / (name + ".tmp"))) << name;
+    assets::ImportOptions options;
+    options.frame = frame;
+    const auto back = assets::import_mesh(dir / name, options);
+    EXPECT_EQ(back.mesh_H.vertex_count(), mesh.vertex_count()) << name;
+    EXPECT_EQ(back.mesh_H.triangle_count(), mesh.triangle_count()) << name;
+    const auto topology = assets::check_topology(back.mesh_H);
+    EXPECT_TRUE(topology.sound()) << name << ": " << topology.message;
+    // Files store float32 coordinates: 1e-6 relative is the bar.
+    EXPECT_NEAR(topology.signed_volume_m3 / volume, 1.0, 1e-6) << name;
+    std::printf("%-15s %8zu bytes  volume ratio - 1 = %.2e\n", name.c_str(),
+                static_cast<std::size_t>(fs::file_size(dir / name)), topology.signed_volume_m3 / volume - 1);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, AssetFrameMapsAxesUnitsAndOrigin) {
+  // A hull written y-up, z-forward in millimetres, origin at the aft end of the keel; declared so, with the
+  // bounding-box origin, it comes back in the hull frame.
+  const auto dir = temp_dir("frame");
+  const auto p = assets::preset_particulars("ferry");
+  const auto mesh = small_hull();
+  assets::AssetFrame frame = assets::AssetFrame::gltf();
+  frame.metres_per_unit = 0.001;
+  frame.offset_m = {-0.5 * p.length_pp_m, 0.0, p.draft_m};  // hull-frame position of the asset's origin
+  assets::export_mesh(mesh, dir / "mm.glb", assets::MeshFormat::kGlb, frame);
+  assets::ImportOptions options;
+  options.frame = frame;
+  options.frame.offset_m = Eigen::Vector3d::Zero();
+  options.frame.origin = assets::AssetFrame::Origin::kBoundingBox;
+  options.frame.draft_m = p.draft_m;
+  const auto back = assets::import_mesh(dir / "mm.glb", options);
+  const auto b0 = assets::bounds(mesh), b1 = assets::bounds(back.mesh_H);
+  EXPECT_LT((b0.min_m - b1.min_m).norm(), 1e-3);
+  EXPECT_LT((b0.max_m - b1.max_m).norm(), 1e-3);
+  // The raw asset: L along z, D along y, in millimetres.
+  EXPECT_NEAR(back.asset_extent.z(), 1000 * p.length_pp_m, 1.0);
+  EXPECT_NEAR(back.asset_extent.y(), 1000 * p.depth_m, 1.0);
+  EXPECT_TRUE(
+      assets::check_imported_extents(back, {p.length_pp_m, p.breadth_m, p.depth_m, p.draft_m}).empty());
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, WrongAxesAreCaughtAndTheFittingAxisNamed) {
+  const auto dir = temp_dir("axes");
+  const auto p = assets::preset_particulars("ferry");
+  assets::export_mesh(small_hull(), dir / "hull.glb", assets::MeshFormat::kGlb, assets::AssetFrame::gltf());
+  assets::ImportOptions options;
+  options.frame = assets::AssetFrame::z_up();  // wrong: the file is y-up, z-forward
+  const auto back = assets::import_mesh(dir / "hull.glb", options);
+  const auto warnings =
+      assets::check_imported_extents(back, {p.length_pp_m, p.breadth_m, p.depth_m, p.draft_m});
+  ASSERT_GE(warnings.size(), 2u);
+  const std::string& hint = warnings.back();
+  EXPECT_NE(hint.find("z axis fits L"), std::string::npos) << hint;
+  EXPECT_NE(hint.find("y axis D"), std::string::npos) << hint;
+  EXPECT_NE(hint.find("forward = +z"), std::string::npos) << hint;
+  EXPECT_NE(hint.find("up = +y"), std::string::npos) << hint;
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, WrongUnitsAreCaughtAndTheFittingScaleNamed) {
+  const auto dir = temp_dir("units");
+  const auto p = assets::preset_particulars("ferry");
+  assets::AssetFrame mm = assets::AssetFrame::z_up();
+  mm.metres_per_unit = 0.001;
+  assets::export_mesh(small_hull(), dir / "hull.stl", assets::MeshFormat::kStlBinary, mm);
+  assets::ImportOptions options;
+  options.frame = assets::AssetFrame::z_up();  // declared metres, written in millimetres
+  const auto back = assets::import_mesh(dir / "hull.stl", options);
+  const auto warnings =
+      assets::check_imported_extents(back, {p.length_pp_m, p.breadth_m, p.depth_m, p.draft_m});
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings.back().find("millimetres"), std::string::npos) << warnings.back();
+  EXPECT_NE(warnings.back().find("metres_per_unit = 0.001"), std::string::npos) << warnings.back();
+  EXPECT_NE(warnings.back().find("x axis fits L"), std::string::npos) << warnings.back();
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, BadFilesGiveClearErrors) {
+  const auto dir = temp_dir("bad");
+  // Missing and empty.
+  EXPECT_NE(error_of(dir / "missing.obj").find("does not exist"), std::string::npos);
+  write_text(dir / "empty.stl", "");
+  EXPECT_NE(error_of(dir / "empty.stl").find("is empty"), std::string::npos);
+  // Not a mesh: text in an .obj, noise in a .glb.
+  write_text(dir / "notes.obj", "these are my notes\nnothing to see\n");
+  EXPECT_NE(error_of(dir / "notes.obj").find("notes.obj"), std::string::npos);
+  write_text(dir / "noise.glb", std::string(1000, '\x7f'));
+  EXPECT_NE(error_of(dir / "noise.glb").find("could not be read"), std::string::npos);
+  // Truncated binary STL and GLB: cut a good file in half.
+  const auto mesh = small_hull();
+  for (const auto& [name, format] :
+       {std::pair{"cut.stl", assets::MeshFormat::kStlBinary}, std::pair{"cut.glb", assets::MeshFormat::kGlb},
+        std::pair{"cut.ply", assets::MeshFormat::kPlyBinary}}) {
+    assets::export_mesh(mesh, dir / name, format);
+    fs::resize_file(dir / name, fs::file_size(dir / name) / 2);
+    const std::string error = error_of(dir / name);
+    EXPECT_NE(error.find(name), std::string::npos) << name << ": '" << error << "'";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, TriangleLimitIsRefusedUpFrontWithTheOptionNamed) {
+  const auto dir = temp_dir("limit");
+  const auto mesh = small_hull();
+  for (const auto& [name, format] :
+       {std::pair{"big.stl", assets::MeshFormat::kStlBinary},
+        std::pair{"big_ascii.stl", assets::MeshFormat::kStlAscii},
+        std::pair{"big.obj", assets::MeshFormat::kObj}, std::pair{"big.ply", assets::MeshFormat::kPlyBinary},
+        std::pair{"big.glb", assets::MeshFormat::kGlb}}) {
+    assets::export_mesh(mesh, dir / name, format);
+    EXPECT_EQ(assets::declared_triangle_count(dir / name), static_cast<long long>(mesh.triangle_count()))
+        << name;
+    assets::ImportOptions options;
+    options.max_triangles = mesh.triangle_count() - 1;
+    const std::string error = error_of(dir / name, options);
+    EXPECT_NE(error.find("over the limit"), std::string::npos) << name << ": " << error;
+    EXPECT_NE(error.find("max_triangles"), std::string::npos) << name << ": " << error;
+    options.max_triangles = mesh.triangle_count();
+    EXPECT_EQ(assets::import_mesh(dir / name, options).mesh_H.triangle_count(), mesh.triangle_count())
+        << name;
+  }
+  // A 10-million-triangle binary STL is refused from its 84-byte header alone: write the header and a sparse
+  // file of the right size (no 500 MB on disk).
+  {
+    const fs::path big = dir / "ten_million.stl";
+    std::ofstream out(big, std::ios::binary);
+    char header[84] = {};
+    const std::uint32_t n = 10'000'000;
+    std::memcpy(header + 80, &n, 4);
+    out.write(header, 84);
+    out.close();
+    fs::resize_file(big, 84 + 50ull * n);
+    const std::string error = error_of(big);
+    EXPECT_NE(error.find("10000000 triangles, over the limit of 2000000"), std::string::npos) << error;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, SampleAssetsLoadSoundAndMatchTheirParticulars) {
+  const fs::path samples = fs::path(SHIPSIM_ASSETS_DIR) / "samples";
+  struct Sample {
+    const char* file;
+    const char* preset;
+  };
+  for (const auto& [file, preset] : {Sample{"tanker_matsumura.glb", "tanker"},
+                                     Sample{"container.glb", "container"}, Sample{"ferry.glb", "ferry"}}) {
+    assets::ImportOptions options;
+    options.frame = assets::AssetFrame::gltf();
+    const auto imported = assets::import_mesh(samples / file, options);
+    const auto p = assets::preset_particulars(preset);
+    const auto topology = assets::check_topology(imported.mesh_H);
+    EXPECT_TRUE(topology.sound()) << file << ": " << topology.message;
+    EXPECT_TRUE(
+        assets::check_imported_extents(imported, {p.length_pp_m, p.breadth_m, p.depth_m, p.draft_m}).empty())
+        << file;
+    const auto h = assets::compute_hydrostatics(imported.mesh_H);
+    const auto c = assets::form_coefficients(h, p.length_pp_m, p.breadth_m, p.draft_m);
+    EXPECT_NEAR(c.block / p.block_coefficient, 1.0, 0.01) << file;
+    EXPECT_NEAR(c.waterplane / p.waterplane_coefficient, 1.0, 0.01) << file;
+  }
+}
+
+}  // namespace
