@@ -1,1 +1,23 @@
-# The scenes library: filled in by its issue.
+# The scenes library: the scene format (schema), its validator, the conversion to engine::ScenarioConfig,
+# the runner shared by shipsim's run/check/sweep/trial commands, and the sweep machinery.
+find_package(yaml-cpp REQUIRED)
+add_library(scenes STATIC
+  src/diagnostics.cpp
+  src/document.cpp
+  src/schema.cpp
+  src/scene.cpp
+  src/runner.cpp
+  src/sweep.cpp
+  src/progress.cpp
+  src/outputs.cpp
+)
+target_include_directories(scenes PUBLIC include)
+target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+# The Bullet engine's Simulation is used when the engine library builds it.
+get_target_property(_engine_sources engine SOURCES)
+if("src/simulation.cpp" IN_LIST _engine_sources)
+  target_compile_definitions(scenes PRIVATE SCENES_HAVE_SIMULATION=1)
+else()
+  target_compile_definitions(scenes PRIVATE SCENES_HAVE_SIMULATION=0)
+endif()
+shipsim_warnings(scenes)

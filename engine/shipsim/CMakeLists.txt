@@ -3,12 +3,19 @@
 add_executable(shipsim
   main.cpp
   command.cpp
+  cmd_run.cpp
+  cmd_check.cpp
+  cmd_validate.cpp
+  cmd_sweep.cpp
+  cmd_merge.cpp
+  cmd_table.cpp
   cmd_indices.cpp
   cmd_kappa.cpp
   cmd_hull.cpp
 )
 target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
 target_link_libraries(shipsim PRIVATE assets)
+target_link_libraries(shipsim PRIVATE scenes)
 shipsim_warnings(shipsim)
 # The executable lands at the top of the build folder: build/shipsim.
 set_target_properties(shipsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,87 @@
+// shipsim check SCENE: runs the passage and reports collisions, groundings, limit-line crossings, minimum UKC
+// and bank clearance. Exit 0 clear, 1 an event occurred, 2 invalid input.
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "scenes/progress.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+
+namespace {
+
+std::string metres(double value) {
+  if (!std::isfinite(value)) return "n/a";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f m", value);
+  return buffer;
+}
+
+int run_check(const std::vector<std::string>& arguments) {
+  const shipsim::Args args(arguments, {}, {"json", "quiet"});
+  if (args.positional().size() != 1) throw shipsim::UsageError("expected exactly one SCENE file");
+  const bool json = args.flag("json");
+  scenes::Scene scene;
+  try {
+    scene = scenes::load_scene(args.positional()[0]);
+  } catch (const scenes::SceneError& error) {
+    if (json) {
+      nlohmann::ordered_json out;
+      out["valid"] = false;
+      out["errors"] = nlohmann::ordered_json::array();
+      for (const auto& d : error.diagnostics()) out["errors"].push_back(d.to_string());
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::cerr << error.what() << "\n";
+    }
+    return shipsim::kExitUsage;
+  }
+  scenes::Progress progress("check (simulated s)", static_cast<std::size_t>(scene.config.run.duration_s),
+                            args.flag("quiet") || json);
+  scenes::RunOptions options;
+  options.record_timeseries = false;
+  options.progress = [&](double t_s, double) { progress.update(static_cast<std::size_t>(t_s)); };
+  const scenes::RunReport report = scenes::run_scene(scene, options);
+  progress.finish();
+  const auto& s = report.summary;
+  const bool event = s.any_event();
+  if (json) {
+    nlohmann::ordered_json out;
+    out["valid"] = true;
+    out["clear"] = !event;
+    out["summary"] = scenes::summary_json(report, scene);
+    out["events"] = scenes::events_json(report);
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "scene " << scene.document.text("name") << " (" << s.engine
+              << " engine): " << (event ? "EVENTS" : "clear") << "\n"
+              << "  stopped by " << s.stop_reason << " at t = " << s.duration_s << " s, station "
+              << metres(s.stop_station_m) << "\n"
+              << "  collision: " << (s.collision ? "yes" : "no")
+              << ", grounding: " << (s.grounding ? "yes" : "no")
+              << ", limit line crossed: " << (s.limit_line_crossed ? "yes" : "no") << "\n"
+              << "  minimum under-keel clearance: " << metres(s.min_ukc_m) << "\n"
+              << "  minimum bank clearance: " << metres(s.min_bank_clearance_m) << "\n";
+    for (const auto& e : report.events) {
+      std::printf("  event %-10s t = %8.2f s  station %9.1f m  offset %7.2f m  %s\n", e.kind.c_str(),
+                  e.time_s, e.station_m, e.offset_m, e.detail.c_str());
+    }
+    for (const auto& warning : report.warnings) std::cout << "  note: " << warning << "\n";
+  }
+  return event ? shipsim::kExitEvent : shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"check", "run a passage and report collisions, groundings, limit line, UKC, bank clearance",
+     "usage: shipsim check SCENE [--json] [--quiet]\n\n"
+     "Runs the scene (no output files) and reports collisions, groundings, limit-line crossings\n"
+     "(|y| > b/2 - B), the minimum under-keel clearance and the minimum bank clearance.\n\n"
+     "  --json   machine-readable report on stdout\n"
+     "  --quiet  no progress on stderr\n\n"
+     "Exit codes: 0 clear, 1 an event occurred, 2 invalid scene or arguments, 3 the run failed.\n",
+     run_check});
+
+}  // namespace

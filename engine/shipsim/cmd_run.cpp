@@ -1,0 +1,56 @@
+// shipsim run SCENE --out DIR: runs a scene and writes its output folder (scenes/outputs.hpp).
+
+#include <iostream>
+
+#include "command.hpp"
+#include "scenes/outputs.hpp"
+#include "scenes/progress.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+
+namespace {
+
+int run_run(const std::vector<std::string>& arguments) {
+  const shipsim::Args args(arguments, {"out"}, {"quiet"});
+  if (args.positional().size() != 1) throw shipsim::UsageError("expected exactly one SCENE file");
+  const std::string out_dir = args.required_text("out");
+  scenes::Scene scene;
+  try {
+    scene = scenes::load_scene(args.positional()[0]);
+  } catch (const scenes::SceneError& error) {
+    std::cerr << error.what() << "\n";
+    return shipsim::kExitUsage;
+  }
+  const bool quiet = args.flag("quiet");
+  scenes::Progress progress("run " + scene.document.text("name") + " (simulated s)",
+                            static_cast<std::size_t>(scene.config.run.duration_s), quiet);
+  scenes::RunOptions options;
+  options.progress = [&](double t_s, double) { progress.update(static_cast<std::size_t>(t_s)); };
+  const scenes::RunReport report = scenes::run_scene(scene, options);
+  progress.finish();
+  scenes::write_run_outputs(scene, report, out_dir);
+  if (!quiet) {
+    const auto& s = report.summary;
+    std::cerr << "shipsim run: " << scene.document.text("name") << " (" << s.engine << "): stopped by "
+              << s.stop_reason << " at t = " << s.duration_s << " s; max sway " << s.max_sway_m << " m; "
+              << report.events.size() << " event(s); outputs in " << out_dir << "\n";
+    for (const auto& warning : report.warnings) std::cerr << "shipsim run: note: " << warning << "\n";
+  }
+  return shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"run", "run a scene and write its output folder",
+     "usage: shipsim run SCENE --out DIR [--quiet]\n\n"
+     "Runs the scene and writes into DIR:\n"
+     "  timeseries.csv       one row per output interval; column names carry units (t_s, heading_deg, ...)\n"
+     "  events.json          collisions, groundings, limit-line crossings (time, station, offset, detail)\n"
+     "  summary.json         stop reason, maximum sway and x0/L, steering %, minimum UKC and bank clearance\n"
+     "  scene.resolved.yaml  the scene with every default filled in (plus inputs/ with referenced files):\n"
+     "                       `shipsim run DIR/scene.resolved.yaml --out DIR2` reproduces the run\n"
+     "Each file is written to a temporary name and renamed; summary.json comes last.\n\n"
+     "  --quiet  no progress or summary on stderr\n\n"
+     "Exit codes: 0 done, 2 invalid scene or arguments, 3 the run failed.\n",
+     run_run});
+
+}  // namespace

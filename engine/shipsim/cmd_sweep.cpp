@@ -1,0 +1,81 @@
+// shipsim sweep SWEEP --out DIR --jobs N [--resume] [--shard K/N]: runs the cases of a sweep file in
+// parallel.
+
+#include <charconv>
+#include <iostream>
+#include <thread>
+
+#include "command.hpp"
+#include "scenes/sweep.hpp"
+
+namespace {
+
+int parse_int(const std::string& text, const std::string& what) {
+  int value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+    throw shipsim::UsageError(what + " expects a whole number, got '" + text + "'");
+  }
+  return value;
+}
+
+int run_sweep(const std::vector<std::string>& arguments) {
+  const shipsim::Args args(arguments, {"out", "jobs", "shard"}, {"resume", "quiet"});
+  if (args.positional().size() != 1) throw shipsim::UsageError("expected exactly one SWEEP file");
+  scenes::SweepOptions options;
+  options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (auto jobs = args.text("jobs")) {
+    options.jobs = parse_int(*jobs, "option --jobs");
+    if (options.jobs < 1) throw shipsim::UsageError("option --jobs expects a number >= 1");
+  }
+  if (auto shard = args.text("shard")) {
+    const auto slash = shard->find('/');
+    if (slash == std::string::npos) throw shipsim::UsageError("option --shard expects K/N, e.g. 1/4");
+    const int k = parse_int(shard->substr(0, slash), "option --shard K");
+    const int n = parse_int(shard->substr(slash + 1), "option --shard N");
+    if (n < 1 || k < 1 || k > n) throw shipsim::UsageError("option --shard expects K/N with 1 <= K <= N");
+    options.shard_index = k - 1;
+    options.shard_count = n;
+  }
+  options.resume = args.flag("resume");
+  options.quiet = args.flag("quiet");
+  const std::string out_dir = args.required_text("out");
+  scenes::SweepSpec spec;
+  try {
+    spec = scenes::load_sweep(args.positional()[0]);
+    // The base scene must be valid on its own (cases may still be invalid for some axis values).
+    (void)scenes::expand_sweep(spec);
+  } catch (const scenes::SceneError& error) {
+    std::cerr << error.what() << "\n";
+    return shipsim::kExitUsage;
+  }
+  const auto stats = scenes::run_sweep(spec, out_dir, options);
+  if (!options.quiet) {
+    std::cerr << "shipsim sweep: " << stats.ran << " case(s) run, " << stats.skipped << " already done, "
+              << stats.shard_cases << " in this shard of " << stats.total_cases << "; " << stats.invalid
+              << " invalid, " << stats.failed << " failed, " << stats.with_event << " with an event; "
+              << stats.elapsed_s << " s";
+    if (stats.ran > 0 && stats.elapsed_s > 0) {
+      std::cerr << " (" << static_cast<double>(stats.ran) / stats.elapsed_s << " cases/s)";
+    }
+    std::cerr << "; results in " << out_dir << "/results.csv\n";
+  }
+  return stats.failed > 0 ? shipsim::kExitRuntimeError : shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"sweep", "run every case of a sweep file in parallel (resumable, shardable)",
+     "usage: shipsim sweep SWEEP --out DIR [--jobs N] [--resume] [--shard K/N] [--quiet]\n\n"
+     "A sweep file names a base scene and axes (any scene key: a list [a, b] or a range\n"
+     "{from: a, to: b, step: s}), and optionally `where:`, a filter on the axis values. Cases are\n"
+     "numbered 0..N-1 (first axis slowest). DIR/results.csv gets one whole line per finished case (in\n"
+     "finishing order while running, sorted by case when done); DIR/sweep.json records what was run.\n\n"
+     "  --jobs N     worker threads (default: the number of cores)\n"
+     "  --resume     keep the cases already in DIR/results.csv (a trailing partial line is dropped)\n"
+     "  --shard K/N  run only the cases with index % N == K - 1 (1 <= K <= N); combine with shipsim merge\n"
+     "  --quiet      no progress bar\n\n"
+     "Exit codes: 0 done, 2 invalid sweep file or arguments, 3 a case failed or output error.\n"
+     "A case whose scene is invalid for its axis values is recorded with status 'invalid'.\n",
+     run_sweep});
+
+}  // namespace

@@ -1,0 +1,146 @@
+// shipsim table navigable-width DIR: turns a navigable-width sweep's results into Matsumura's table layout
+// (1977, table 4-3 and Appendix IV): b/B, y/B, maximum sway width (m), x0/L, navigable width (B), steering
+// frequency (%), one block per rudder angle delta_s and depth h/d.
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "command.hpp"
+#include "scenes/sweep.hpp"
+
+namespace {
+
+struct Row {
+  double rudder_deg = 0, depth_over_draft = 0, width_B = 0, offset_B = 0;
+  double max_sway_m = 0, x0_over_L = 0, steering_percent = 0;
+  bool inside = true;  // no limit-line crossing, collision or yaw-rate stop
+  std::string stop_reason;
+};
+
+double cell_number(const std::vector<std::string>& row, std::size_t column) {
+  try {
+    return std::stod(row.at(column));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+int run_table(const std::vector<std::string>& arguments) {
+  const shipsim::Args args(arguments, {}, {"quiet"});
+  if (args.positional().size() != 2 || args.positional()[0] != "navigable-width") {
+    throw shipsim::UsageError("expected: shipsim table navigable-width DIR");
+  }
+  const std::filesystem::path dir = args.positional()[1];
+  const auto csv = dir / "results.csv";
+  if (!std::filesystem::is_regular_file(csv)) throw shipsim::UsageError("no results file: " + csv.string());
+  const auto table = scenes::read_results(csv);
+  const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto it = std::find(table.header.begin(), table.header.end(), name);
+    if (it == table.header.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - table.header.begin());
+  };
+  const auto width_column = optional_column("canal.width_B");
+  const auto offset_column = optional_column("initial.offset_B");
+  if (!width_column || !offset_column) {
+    throw shipsim::UsageError(csv.string() +
+                              ": a navigable-width sweep has the axes canal.width_B and initial.offset_B");
+  }
+  const auto rudder_column = optional_column("control.bang_bang.rudder_deg");
+  const auto depth_column = optional_column("canal.depth_over_draft");
+  const std::size_t status = table.column("status");
+  std::vector<Row> rows;
+  std::size_t skipped = 0;
+  for (const auto& r : table.rows) {
+    if (r[status] != "ok") {
+      ++skipped;
+      continue;
+    }
+    Row row;
+    row.rudder_deg = rudder_column ? cell_number(r, *rudder_column) : 0;
+    row.depth_over_draft = depth_column ? cell_number(r, *depth_column) : 0;
+    row.width_B = cell_number(r, *width_column);
+    row.offset_B = cell_number(r, *offset_column);
+    row.max_sway_m = cell_number(r, table.column("max_sway_m"));
+    row.x0_over_L = cell_number(r, table.column("x0_over_L"));
+    row.steering_percent = cell_number(r, table.column("steering_percent"));
+    row.stop_reason = r[table.column("stop_reason")];
+    row.inside = r[table.column("limit_line")] == "0" && r[table.column("collision")] == "0" &&
+                 row.stop_reason != "yaw_rate_limit";
+    rows.push_back(row);
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return std::tie(a.rudder_deg, a.depth_over_draft, a.width_B, a.offset_B) <
+           std::tie(b.rudder_deg, b.depth_over_draft, b.width_B, b.offset_B);
+  });
+  // Navigable width of a canal: the largest offset y/B up to which every track (from the smallest offset
+  // outward) keeps its sway inside the limit line.
+  std::map<std::tuple<double, double, double>, double> navigable;
+  std::set<std::tuple<double, double, double>> broken;
+  for (const auto& row : rows) {
+    const auto key = std::make_tuple(row.rudder_deg, row.depth_over_draft, row.width_B);
+    if (!navigable.count(key)) navigable[key] = 0;
+    if (broken.count(key)) continue;
+    if (row.inside)
+      navigable[key] = row.offset_B;
+    else
+      broken.insert(key);
+  }
+
+  std::string csv_text =
+      scenes::csv_line({"rudder_deg", "depth_over_draft", "width_B", "offset_B", "max_sway_m", "x0_over_L",
+                        "navigable_width_B", "steering_percent", "stop_reason"}) +
+      "\n";
+  std::string text;
+  char line[256];
+  std::tuple<double, double> block{-1, -1};
+  for (const auto& row : rows) {
+    const auto key = std::make_tuple(row.rudder_deg, row.depth_over_draft, row.width_B);
+    const double width = navigable[key];
+    std::snprintf(line, sizeof line, "%g,%g,%g,%g,%.2f,%.3f,%.1f,%.1f,", row.rudder_deg, row.depth_over_draft,
+                  row.width_B, row.offset_B, row.max_sway_m, row.x0_over_L, width, row.steering_percent);
+    csv_text += line + row.stop_reason + "\n";
+    if (std::make_tuple(row.rudder_deg, row.depth_over_draft) != block) {
+      block = {row.rudder_deg, row.depth_over_draft};
+      std::snprintf(line, sizeof line,
+                    "\nbang-bang rudder delta_s = %g deg, h/d = %g\n"
+                    "  b/B   y/B   max sway (m)   x0/L   navigable width (B)   steering (%%)\n",
+                    row.rudder_deg, row.depth_over_draft);
+      text += line;
+    }
+    std::snprintf(line, sizeof line, "  %-5g %-5g %12.2f %7.2f %13.1f %18.1f%s\n", row.width_B, row.offset_B,
+                  row.max_sway_m, row.x0_over_L, width, row.steering_percent,
+                  row.inside ? "" : "   (crosses the limit line)");
+    text += line;
+  }
+  text =
+      "Navigable width (Matsumura 1977, table 4-3 layout). Navigable width: the largest start offset y/B\n"
+      "up to which every track keeps its sway inside the limit line |y| <= b/2 - B.\n" +
+      text;
+  if (skipped) text += "\n(" + std::to_string(skipped) + " case(s) not ok and left out)\n";
+  scenes::write_file_atomically(dir / "navigable_width.csv", csv_text);
+  scenes::write_file_atomically(dir / "navigable_width.txt", text);
+  std::cout << text;
+  if (!args.flag("quiet")) {
+    std::cerr << "shipsim table: " << rows.size() << " row(s); wrote "
+              << (dir / "navigable_width.csv").string() << " and navigable_width.txt\n";
+  }
+  return shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"table", "turn sweep results into a paper's table (navigable-width)",
+     "usage: shipsim table navigable-width DIR [--quiet]\n\n"
+     "Reads DIR/results.csv of a navigable-width sweep (axes canal.width_B, initial.offset_B, and\n"
+     "optionally control.bang_bang.rudder_deg and canal.depth_over_draft) and writes Matsumura's table\n"
+     "layout: b/B, y/B, maximum sway width (m), x0/L, navigable width (B), steering frequency (%), one\n"
+     "block per rudder angle and depth, as DIR/navigable_width.csv and DIR/navigable_width.txt (also on\n"
+     "stdout). Navigable width: the largest start offset y/B up to which every track of that canal keeps\n"
+     "its sway inside the limit line.\n\n"
+     "Exit codes: 0 done, 2 bad arguments or not a navigable-width results file.\n",
+     run_table});
+
+}  // namespace

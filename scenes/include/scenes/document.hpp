@@ -1,0 +1,70 @@
+#pragma once
+// Parsing and validating a scene file against the schema (schema.hpp). The result is the resolved document:
+// every key of the format present, defaults filled in, so writing it back out reproduces the run exactly.
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenes/diagnostics.hpp"
+#include "scenes/schema.hpp"
+
+namespace scenes {
+
+// A value set from outside the file (a sweep axis): key path and YAML text of the value.
+struct Override {
+  std::string key_path;  // dotted, e.g. "canal.width_B" or "canal.sections[1].turn_deg"
+  std::string value_text;
+  std::string origin;  // where it came from, for messages (e.g. "sweep.yaml: axis canal.width_B")
+};
+
+// A validated document: the resolved tree and where each given value stood in the file.
+struct Document {
+  std::string source_name;                  // the file as named in messages
+  std::filesystem::path directory;          // folder relative paths are resolved against
+  YAML::Node resolved;                      // defaults filled; keys in schema order
+  std::map<std::string, YAML::Mark> marks;  // key path -> position of the given value (absent: a default)
+  std::vector<std::string> given;           // key paths the file (or an override) stated explicitly
+
+  // The value at a key path (must exist in the resolved tree).
+  YAML::Node at(const std::string& path) const;
+  bool has(const std::string& path) const;
+  bool was_given(const std::string& path) const;
+  double number(const std::string& path) const;
+  int integer(const std::string& path) const;
+  bool boolean(const std::string& path) const;
+  std::string text(const std::string& path) const;
+  // A kPath value made absolute against `directory`.
+  std::filesystem::path file(const std::string& path) const;
+  // A diagnostic positioned at the key (or at its section when the value was a default).
+  Diagnostic diagnostic(const std::string& path, const std::string& message) const;
+};
+
+// Parses YAML text and validates it against `schema`: unknown keys (with a "did you mean"), wrong types,
+// out-of-range values, conflicting alternatives, missing required keys. Every error of the text is collected;
+// if there is any, throws SceneError with all of them. Overrides are applied to the parsed tree first (an
+// override replaces the key's alternatives).
+Document parse_document(const std::string& text, const std::string& source_name,
+                        const std::filesystem::path& directory, const KeySpec& schema,
+                        const std::vector<Override>& overrides = {});
+// Reads the file (a SceneError naming it if it cannot be read) and parses it.
+Document load_document(const std::filesystem::path& path, const KeySpec& schema,
+                       const std::vector<Override>& overrides = {});
+
+// The YAML text of a node, block style.
+std::string emit_yaml(const YAML::Node& node);
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}... returned as segments of name and optional index.
+struct PathSegment {
+  std::string name;
+  int index = -1;  // >= 0 for "name[index]"
+};
+std::vector<PathSegment> split_key_path(const std::string& path);
+
+}  // namespace scenes

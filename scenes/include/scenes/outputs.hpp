@@ -1,0 +1,22 @@
+#pragma once
+// The output folder of `shipsim run`: timeseries.csv (column names carry units), events.json, summary.json,
+// scene.resolved.yaml (every default filled in) and inputs/ (copies of the files the scene refers to), so a
+// run is reproducible from its output folder alone: `shipsim run DIR/scene.resolved.yaml --out DIR2`.
+// Every file is written to a temporary name and renamed; summary.json is written last, so its presence
+// marks a complete folder.
+
+#include <filesystem>
+#include <string>
+
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+
+namespace scenes {
+
+// The time series as CSV text: one header line of column names (units in the names), one line per sample.
+std::string timeseries_csv(const TimeSeries& timeseries);
+
+// Writes the whole output folder (created when missing). Throws std::runtime_error on an I/O failure.
+void write_run_outputs(const Scene& scene, const RunReport& report, const std::filesystem::path& out_dir);
+
+}  // namespace scenes

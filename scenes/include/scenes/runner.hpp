@@ -1,0 +1,82 @@
+#pragma once
+// Running a scene: one function for both integrators (the Bullet engine and the reference integrator), with
+// one report shape (time series, events, summary) that shipsim run / check / sweep write out.
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "scenes/scene.hpp"
+
+namespace scenes {
+
+// Samples at the recorder's spacing; every column name carries its unit ("t_s", "heading_deg").
+struct TimeSeries {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+// Something that happened during a run.
+struct RunEvent {
+  double time_s = 0;
+  std::string
+      kind;  // "limit_line", "collision", "grounding", "yaw_rate_limit", "canal_end", "nonfinite", ...
+  double station_m = 0;
+  double offset_m = 0;
+  std::string detail;
+};
+
+// Per-run numbers (the sweep's columns). NaN = not computed by the engine used.
+struct RunSummary {
+  std::string engine;       // "bullet" or "reference"
+  std::string stop_reason;  // why the run ended
+  double duration_s = 0;    // simulated time at the stop (s)
+  double stop_station_m = 0;
+  double stop_offset_m = 0;
+  double stop_heading_deg = 0;
+  double max_sway_m = 0;          // max |y - y0| (Matsumura's maximum sway), m
+  double max_sway_station_m = 0;  // x0: distance from the start where it occurs, m
+  double max_sway_x_over_L = 0;   // x0 / L
+  double sway_band_m = 0;         // max y - min y over the run, m
+  double steering_percent = 0;    // % of the time up to x0 with the rudder applied
+  double max_abs_rudder_deg = 0;
+  double max_abs_roll_deg = std::numeric_limits<double>::quiet_NaN();
+  double min_ukc_m = std::numeric_limits<double>::quiet_NaN();             // under-keel clearance, m
+  double min_bank_clearance_m = std::numeric_limits<double>::quiet_NaN();  // hull to nearest bank, m
+  bool limit_line_crossed = false;
+  bool collision = false;
+  bool grounding = false;
+  bool any_event() const { return limit_line_crossed || collision || grounding; }
+};
+
+struct RunReport {
+  TimeSeries timeseries;
+  std::vector<RunEvent> events;
+  RunSummary summary;
+  std::vector<std::string> warnings;  // model-range notes (e.g. wall table extrapolated)
+};
+
+struct RunOptions {
+  bool record_timeseries = true;
+  // Called now and then with the simulated time and the run's time limit (s); may be empty.
+  std::function<void(double, double)> progress;
+};
+
+// Runs the scene with the integrator its run.engine names. Throws std::runtime_error for a run that cannot
+// start (an engine error); a numerical fault is a stop reason, not an exception.
+RunReport run_scene(const Scene& scene, const RunOptions& options = {});
+
+// The summary as JSON (units in the names), with the scene's name and engine.
+nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene);
+nlohmann::ordered_json events_json(const RunReport& report);
+
+// The summary's columns in results.csv order, and one case's values formatted for it (fixed precision, so
+// results are byte-identical however the sweep was split).
+const std::vector<std::string>& summary_columns();
+std::vector<std::string> summary_values(const RunSummary& summary);
+
+}  // namespace scenes

@@ -1,0 +1,53 @@
+#pragma once
+// A scene: the validated document (every default filled in) and the engine configuration built from it.
+// Degrees and knots are converted to SI here, once (MODELS.md section 1).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/config.hpp"
+#include "hydro/reference_integrator.hpp"
+#include "scenes/document.hpp"
+
+namespace scenes {
+
+// Which integrator runs the scene (run.engine).
+enum class EngineKind {
+  kBullet,     // the 6-DOF Bullet engine (engine::Simulation)
+  kReference,  // hydro's 3-DOF reference integrator (linear derivatives, straight rectangular canal)
+};
+
+struct Scene {
+  Document document;              // resolved: every key of the format, defaults filled
+  engine::ScenarioConfig config;  // SI, ready for the engine
+  EngineKind engine = EngineKind::kBullet;
+  hydro::IntegrationScheme reference_scheme = hydro::IntegrationScheme::kPaperEuler;
+  bool write_timeseries = true;
+  bool write_events = true;
+  // Files the scene refers to (absolute), so an output folder can carry copies of them.
+  std::vector<std::filesystem::path> referenced_files;
+};
+
+// Parses, validates (schema and cross-key consistency) and converts a scene. Every error of the file is
+// collected; throws SceneError listing them all.
+Scene load_scene(const std::filesystem::path& path, const std::vector<Override>& overrides = {});
+Scene parse_scene(const std::string& text, const std::string& source_name,
+                  const std::filesystem::path& directory, const std::vector<Override>& overrides = {});
+
+// The resolved scene as YAML text (every default filled in, a header comment naming the source). Paths to
+// referenced files are rewritten by `rename` (old absolute path -> new relative text) when given.
+std::string resolved_yaml(const Scene& scene,
+                          const std::vector<std::pair<std::filesystem::path, std::string>>& rename = {});
+
+// The reference integrator's settings for a scene with run.engine = reference (or any scene whose ship is a
+// linear-derivative ship in a straight rectangular canal). Throws SceneError when the scene cannot be
+// expressed in the reference model.
+struct ReferenceSetup {
+  hydro::ReferenceModelSettings model;
+  hydro::ReferenceRunSettings run;
+  double speed_m_s = 0;
+};
+ReferenceSetup reference_setup(const Scene& scene);
+
+}  // namespace scenes

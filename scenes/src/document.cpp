@@ -1,0 +1,617 @@
+#include "scenes/document.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace scenes {
+
+namespace {
+
+std::string kind_name(KeyKind kind) {
+  switch (kind) {
+    case KeyKind::kSection:
+      return "a mapping";
+    case KeyKind::kSectionList:
+      return "a list of mappings";
+    case KeyKind::kNumber:
+      return "a number";
+    case KeyKind::kInteger:
+      return "a whole number";
+    case KeyKind::kBoolean:
+      return "true or false";
+    case KeyKind::kEnum:
+      return "one of the names";
+    case KeyKind::kString:
+      return "a text";
+    case KeyKind::kPath:
+      return "a file path";
+  }
+  return "a value";
+}
+
+std::string node_description(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Scalar: {
+      std::string text = node.Scalar();
+      if (text.size() > 40) text = text.substr(0, 40) + "...";
+      return (node.Tag() == "!" ? "the quoted text '" : "'") + text + "'";
+    }
+    case YAML::NodeType::Undefined:
+      return "nothing";
+  }
+  return "something else";
+}
+
+// A plain (unquoted) scalar, or one tagged with a YAML core numeric tag.
+bool plain_scalar(const YAML::Node& node) {
+  if (!node.IsScalar()) return false;
+  const std::string& tag = node.Tag();
+  return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
+}
+
+enum class NumberParse { kOk, kNotANumber, kNotFinite, kOutOfRange };
+
+NumberParse parse_double(const std::string& raw, double& value) {
+  std::string text = raw;
+  if (!text.empty() && text[0] == '+') text = text.substr(1);
+  const std::string lower = [&] {
+    std::string l = text;
+    std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
+    return l;
+  }();
+  if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos) {
+    return NumberParse::kNotFinite;
+  }
+  if (text.empty()) return NumberParse::kNotANumber;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc::result_out_of_range) return NumberParse::kOutOfRange;
+  if (result.ec != std::errc() || result.ptr != end) return NumberParse::kNotANumber;
+  if (!std::isfinite(value)) return NumberParse::kNotFinite;
+  return NumberParse::kOk;
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+// All "section.key" paths of a schema, for suggestions across sections.
+void collect_paths(const KeySpec& spec, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& child : spec.children) {
+    const std::string path = prefix.empty() ? child.name : prefix + "." + child.name;
+    out.push_back(path);
+    if (child.kind == KeyKind::kSection || child.kind == KeyKind::kSectionList)
+      collect_paths(child, path, out);
+  }
+}
+
+std::string leaf_of(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+class Validator {
+ public:
+  Validator(Document& document, const KeySpec& schema, std::vector<Diagnostic>& diagnostics)
+      : document_(document), schema_(schema), diagnostics_(diagnostics) {
+    collect_paths(schema, "", all_paths_);
+  }
+
+  YAML::Node section(const YAML::Node& node, const KeySpec& spec, const std::string& path,
+                     const YAML::Mark& section_mark) {
+    YAML::Node out(YAML::NodeType::Map);
+    std::map<std::string, YAML::Node> given;
+    std::map<std::string, YAML::Mark> given_marks;
+    if (node.IsDefined() && !node.IsNull()) {
+      if (!node.IsMap()) {
+        error(node.Mark(), path, "expected a mapping of keys, got " + node_description(node));
+        return out;
+      }
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const YAML::Node key = it->first;
+        const YAML::Node value = it->second;
+        if (!key.IsScalar()) {
+          error(key.Mark(), path, "a key must be a plain name, got " + node_description(key));
+          continue;
+        }
+        const std::string name = key.Scalar();
+        const std::string key_path = path.empty() ? name : path + "." + name;
+        if (given.count(name)) {
+          error(key.Mark(), key_path,
+                "key given twice (first at line " + std::to_string(given_marks[name].line + 1) + ")");
+          continue;
+        }
+        const KeySpec* child = find_child(spec, name);
+        if (!child) {
+          error(key.Mark(), key_path, unknown_key_message(spec, name, path));
+          continue;
+        }
+        given_marks[name] = key.Mark();
+        given[name] = value;
+      }
+    }
+    // Alternatives: at most one of a group.
+    for (const auto& child : spec.children) {
+      if (!given.count(child.name)) continue;
+      for (const auto& alternative : child.alternatives) {
+        if (given.count(alternative) && child.name < alternative) {
+          const std::string key_path = path.empty() ? alternative : path + "." + alternative;
+          error(given_marks[alternative], key_path,
+                "give only one of '" + child.name + "' and '" + alternative +
+                    "' (they state the same quantity in different units)");
+        }
+      }
+    }
+    // Every key of the schema, in schema order.
+    for (const auto& child : spec.children) {
+      const std::string key_path = path.empty() ? child.name : path + "." + child.name;
+      if (auto it = given.find(child.name); it != given.end()) {
+        document_.marks[key_path] = given_marks[child.name];
+        document_.given.push_back(key_path);
+        YAML::Node value = this->value(it->second, child, key_path, given_marks[child.name]);
+        if (value.IsDefined()) out[child.name] = value;
+        continue;
+      }
+      const bool alternative_given = std::any_of(child.alternatives.begin(), child.alternatives.end(),
+                                                 [&](const std::string& a) { return given.count(a) > 0; });
+      if (alternative_given) continue;
+      if (child.required) {
+        error(section_mark, key_path,
+              "missing required key '" + child.name + "' (" + kind_name(child.kind) +
+                  (child.unit.empty() ? "" : ", " + child.unit) + ": " + child.doc + ")");
+        continue;
+      }
+      if (child.kind == KeyKind::kSection) {
+        out[child.name] = section(YAML::Node(), child, key_path, section_mark);
+      } else if (child.kind == KeyKind::kSectionList) {
+        out[child.name] = YAML::Node(YAML::NodeType::Sequence);
+      } else if (child.default_text) {
+        out[child.name] = YAML::Node(*child.default_text);
+      }
+    }
+    return out;
+  }
+
+ private:
+  YAML::Node value(const YAML::Node& node, const KeySpec& spec, const std::string& path,
+                   const YAML::Mark& mark) {
+    const YAML::Mark at = node.Mark().line >= 0 ? node.Mark() : mark;
+    switch (spec.kind) {
+      case KeyKind::kSection:
+        return section(node, spec, path, at);
+      case KeyKind::kSectionList: {
+        YAML::Node out(YAML::NodeType::Sequence);
+        if (node.IsNull()) return out;
+        if (!node.IsSequence()) {
+          error(at, path, "expected a list of mappings, got " + node_description(node));
+          return YAML::Node();
+        }
+        if (static_cast<double>(node.size()) < spec.min) {
+          error(at, path,
+                "expected at least " + format_number(spec.min) + " entries, got " +
+                    std::to_string(node.size()));
+        }
+        for (std::size_t i = 0; i < node.size(); ++i) {
+          const std::string item_path = path + "[" + std::to_string(i) + "]";
+          const YAML::Node item = node[i];
+          document_.marks[item_path] = item.Mark();
+          out.push_back(section(item, spec, item_path, item.Mark().line >= 0 ? item.Mark() : at));
+        }
+        return out;
+      }
+      case KeyKind::kNumber:
+      case KeyKind::kInteger: {
+        const std::string unit = spec.unit.empty() || spec.unit == "-" ? "" : " (" + spec.unit + ")";
+        const std::string wanted = (spec.kind == KeyKind::kInteger ? "a whole number" : "a number") + unit;
+        if (!plain_scalar(node)) {
+          error(at, path, "expected " + wanted + ", got " + node_description(node));
+          return YAML::Node();
+        }
+        double number = 0;
+        const auto parsed = parse_double(node.Scalar(), number);
+        if (parsed == NumberParse::kNotFinite) {
+          error(at, path, "expected a finite " + wanted.substr(2) + ", got '" + node.Scalar() + "'");
+          return YAML::Node();
+        }
+        if (parsed == NumberParse::kOutOfRange) {
+          error(at, path, "the number '" + node.Scalar() + "' is too large to represent; expected " + wanted);
+          return YAML::Node();
+        }
+        if (parsed == NumberParse::kNotANumber) {
+          std::string hint;
+          const std::string& text = node.Scalar();
+          if (!text.empty() &&
+              (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '.')) {
+            hint = "; write the number alone, the unit is part of the key name";
+          }
+          error(at, path, "expected " + wanted + ", got '" + text + "'" + hint);
+          return YAML::Node();
+        }
+        if (spec.kind == KeyKind::kInteger && number != std::floor(number)) {
+          error(at, path, "expected a whole number, got '" + node.Scalar() + "'");
+          return YAML::Node();
+        }
+        const bool below = spec.min_exclusive ? number <= spec.min : number < spec.min;
+        const bool above = spec.max_exclusive ? number >= spec.max : number > spec.max;
+        if (below || above) {
+          error(at, path, "expected " + wanted + " in range " + range_text(spec) + ", got " + node.Scalar());
+          return YAML::Node();
+        }
+        return YAML::Node(node.Scalar());
+      }
+      case KeyKind::kBoolean: {
+        static const std::set<std::string> truths = {"true", "True", "TRUE", "yes", "Yes", "on"};
+        static const std::set<std::string> falses = {"false", "False", "FALSE", "no", "No", "off"};
+        if (plain_scalar(node) && truths.count(node.Scalar())) return YAML::Node("true");
+        if (plain_scalar(node) && falses.count(node.Scalar())) return YAML::Node("false");
+        error(at, path, "expected true or false, got " + node_description(node));
+        return YAML::Node();
+      }
+      case KeyKind::kEnum: {
+        std::string choices;
+        for (const auto& choice : spec.choices) choices += (choices.empty() ? "" : ", ") + choice;
+        if (!node.IsScalar()) {
+          error(at, path, "expected one of " + choices + ", got " + node_description(node));
+          return YAML::Node();
+        }
+        const std::string& text = node.Scalar();
+        if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+          error(at, path,
+                "expected one of " + choices + ", got '" + text + "'" + suggestion(text, spec.choices));
+          return YAML::Node();
+        }
+        return YAML::Node(text);
+      }
+      case KeyKind::kString:
+        if (!node.IsScalar()) {
+          error(at, path, "expected a text, got " + node_description(node));
+          return YAML::Node();
+        }
+        return YAML::Node(node.Scalar());
+      case KeyKind::kPath: {
+        if (!node.IsScalar() || node.Scalar().empty()) {
+          error(at, path, "expected a file path, got " + node_description(node));
+          return YAML::Node();
+        }
+        std::filesystem::path file(node.Scalar());
+        if (file.is_relative()) file = document_.directory / file;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec)) {
+          error(at, path,
+                "file not found: " + file.lexically_normal().string() +
+                    " (paths are relative to the scene file's folder)");
+          return YAML::Node();
+        }
+        return YAML::Node(node.Scalar());
+      }
+    }
+    return YAML::Node();
+  }
+
+  static const KeySpec* find_child(const KeySpec& spec, const std::string& name) {
+    for (const auto& child : spec.children) {
+      if (child.name == name) return &child;
+    }
+    return nullptr;
+  }
+
+  static std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) {
+    std::size_t best = std::string::npos;
+    std::string best_name;
+    for (const auto& candidate : candidates) {
+      const std::size_t distance = edit_distance(name, candidate);
+      if (distance < best) {
+        best = distance;
+        best_name = candidate;
+      }
+    }
+    const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
+    if (best_name.empty() || best > limit) return "";
+    return " (did you mean '" + best_name + "'?)";
+  }
+
+  std::string unknown_key_message(const KeySpec& spec, const std::string& name,
+                                  const std::string& path) const {
+    std::vector<std::string> names;
+    for (const auto& child : spec.children) names.push_back(child.name);
+    std::string message = "unknown key '" + name + "'";
+    std::string hint = suggestion(name, names);
+    if (hint.empty()) {
+      // The same key in another section?
+      for (const auto& other : all_paths_) {
+        if (leaf_of(other) == name) {
+          hint = " (did you mean '" + other + "'? it belongs in another section)";
+          break;
+        }
+      }
+    }
+    if (hint.empty()) {
+      std::string keys;
+      for (const auto& n : names) keys += (keys.empty() ? "" : ", ") + n;
+      hint = "; the keys of " + (path.empty() ? std::string("the top level") : "'" + path + "'") +
+             " are: " + keys;
+    }
+    return message + hint;
+  }
+
+  void error(const YAML::Mark& mark, const std::string& path, const std::string& message) {
+    Diagnostic diagnostic;
+    diagnostic.file = document_.source_name;
+    diagnostic.line = mark.line >= 0 ? mark.line + 1 : 0;
+    diagnostic.column = mark.column >= 0 ? mark.column + 1 : 0;
+    diagnostic.key_path = path;
+    diagnostic.message = message;
+    diagnostics_.push_back(std::move(diagnostic));
+  }
+
+  Document& document_;
+  const KeySpec& schema_;
+  std::vector<Diagnostic>& diagnostics_;
+  std::vector<std::string> all_paths_;
+};
+
+// The first byte that cannot be in a YAML text file (a control character or invalid UTF-8), or npos.
+std::size_t first_binary_byte(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return i;
+    if (c == 0x7f) return i;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int length = 0;
+    if ((c & 0xe0) == 0xc0)
+      length = 2;
+    else if ((c & 0xf0) == 0xe0)
+      length = 3;
+    else if ((c & 0xf8) == 0xf0)
+      length = 4;
+    else
+      return i;
+    if (i + static_cast<std::size_t>(length) > text.size()) return i;
+    for (int k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xc0) != 0x80) return i;
+    }
+    i += static_cast<std::size_t>(length);
+  }
+  return std::string::npos;
+}
+
+// Sets the value at a dotted path in a parsed tree, creating sections on the way.
+void apply_override(YAML::Node root, const Override& override_value, const KeySpec& schema,
+                    std::vector<Diagnostic>& diagnostics, const std::string& source_name) {
+  const auto segments = split_key_path(override_value.key_path);
+  const KeySpec* spec = &schema;
+  YAML::Node node = root;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const auto& segment = segments[i];
+    const KeySpec* child = nullptr;
+    for (const auto& c : spec->children) {
+      if (c.name == segment.name) child = &c;
+    }
+    if (!child) {
+      diagnostics.push_back({override_value.origin.empty() ? source_name : override_value.origin, 0, 0,
+                             override_value.key_path, "no such scene key '" + segment.name + "'"});
+      return;
+    }
+    const bool last = i + 1 == segments.size();
+    if (last && segment.index < 0) {
+      for (const auto& alternative : child->alternatives) node.remove(alternative);
+      node[segment.name] = YAML::Load(override_value.value_text);
+      return;
+    }
+    if (!node[segment.name].IsDefined() || node[segment.name].IsNull()) {
+      node[segment.name] = YAML::Node(segment.index >= 0 ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+    }
+    YAML::Node next = node[segment.name];
+    if (segment.index >= 0) {
+      if (!next.IsSequence() || static_cast<std::size_t>(segment.index) >= next.size()) {
+        diagnostics.push_back({override_value.origin.empty() ? source_name : override_value.origin, 0, 0,
+                               override_value.key_path,
+                               "the base scene has no entry [" + std::to_string(segment.index) + "]"});
+        return;
+      }
+      next = next[static_cast<std::size_t>(segment.index)];
+      if (last) {
+        diagnostics.push_back({override_value.origin, 0, 0, override_value.key_path,
+                               "an override must name a key inside the list entry"});
+        return;
+      }
+    }
+    node = next;
+    spec = child;
+  }
+}
+
+YAML::Node find_node(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = YAML::Clone(root);
+  for (const auto& segment : split_key_path(path)) {
+    if (!node.IsMap() || !node[segment.name]) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[segment.name];
+    if (segment.index >= 0) {
+      if (!node.IsSequence() || static_cast<std::size_t>(segment.index) >= node.size()) {
+        return YAML::Node(YAML::NodeType::Undefined);
+      }
+      node = node[static_cast<std::size_t>(segment.index)];
+    }
+  }
+  return node;
+}
+
+}  // namespace
+
+std::vector<PathSegment> split_key_path(const std::string& path) {
+  std::vector<PathSegment> segments;
+  std::stringstream stream(path);
+  std::string part;
+  while (std::getline(stream, part, '.')) {
+    PathSegment segment;
+    const auto bracket = part.find('[');
+    if (bracket != std::string::npos && part.back() == ']') {
+      segment.name = part.substr(0, bracket);
+      const std::string digits = part.substr(bracket + 1, part.size() - bracket - 2);
+      int index = -1;
+      const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      segment.index = (result.ec == std::errc() && result.ptr == digits.data() + digits.size()) ? index : -1;
+    } else {
+      segment.name = part;
+    }
+    segments.push_back(segment);
+  }
+  return segments;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+YAML::Node Document::at(const std::string& path) const {
+  YAML::Node node = find_node(resolved, path);
+  if (!node.IsDefined()) throw std::out_of_range("scene key not in the resolved scene: " + path);
+  return node;
+}
+
+bool Document::has(const std::string& path) const { return find_node(resolved, path).IsDefined(); }
+
+bool Document::was_given(const std::string& path) const {
+  return std::find(given.begin(), given.end(), path) != given.end();
+}
+
+double Document::number(const std::string& path) const {
+  double value = 0;
+  const std::string text = at(path).Scalar();
+  if (parse_double(text, value) != NumberParse::kOk) {
+    throw std::invalid_argument("scene key " + path + " is not a number: " + text);
+  }
+  return value;
+}
+
+int Document::integer(const std::string& path) const { return static_cast<int>(std::lround(number(path))); }
+
+bool Document::boolean(const std::string& path) const { return at(path).Scalar() == "true"; }
+
+std::string Document::text(const std::string& path) const { return at(path).Scalar(); }
+
+std::filesystem::path Document::file(const std::string& path) const {
+  std::filesystem::path value(text(path));
+  return value.is_relative() ? (directory / value).lexically_normal() : value;
+}
+
+Diagnostic Document::diagnostic(const std::string& path, const std::string& message) const {
+  Diagnostic diagnostic;
+  diagnostic.file = source_name;
+  diagnostic.key_path = path;
+  diagnostic.message = message;
+  // The key's own position, or the nearest enclosing one that was given.
+  std::string probe = path;
+  while (!probe.empty()) {
+    if (auto it = marks.find(probe); it != marks.end() && it->second.line >= 0) {
+      diagnostic.line = it->second.line + 1;
+      diagnostic.column = it->second.column + 1;
+      break;
+    }
+    const auto cut = probe.find_last_of(".[");
+    probe = cut == std::string::npos ? "" : probe.substr(0, cut);
+  }
+  return diagnostic;
+}
+
+Document parse_document(const std::string& text, const std::string& source_name,
+                        const std::filesystem::path& directory, const KeySpec& schema,
+                        const std::vector<Override>& overrides) {
+  Document document;
+  document.source_name = source_name;
+  document.directory = directory;
+  std::vector<Diagnostic> diagnostics;
+  const auto fail = [&](int line, int column, const std::string& message) {
+    diagnostics.push_back({source_name, line, column, "", message});
+    throw SceneError(diagnostics);
+  };
+
+  if (const auto bad = first_binary_byte(text); bad != std::string::npos) {
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
+    const auto line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
+    const int column = static_cast<int>(bad - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    fail(line, column,
+         std::string("not a YAML text file: byte ") + byte +
+             " is a control character or invalid UTF-8 (expected a scene in YAML)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    fail(error.mark.line >= 0 ? error.mark.line + 1 : 0, error.mark.column >= 0 ? error.mark.column + 1 : 0,
+         "YAML syntax error: " + error.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) {
+    fail(0, 0, "the file is empty; expected a mapping of sections starting with 'format: 1'");
+  }
+  if (!root.IsMap()) {
+    fail(root.Mark().line + 1, root.Mark().column + 1,
+         "expected a mapping of sections at the top level, got " + node_description(root));
+  }
+  for (const auto& override_value : overrides) {
+    apply_override(root, override_value, schema, diagnostics, source_name);
+  }
+  Validator validator(document, schema, diagnostics);
+  document.resolved = validator.section(root, schema, "", root.Mark());
+  if (!diagnostics.empty()) {
+    // In file order; positionless ones (sweep overrides, missing keys) first.
+    std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+    });
+    throw SceneError(diagnostics);
+  }
+  return document;
+}
+
+Document load_document(const std::filesystem::path& path, const KeySpec& schema,
+                       const std::vector<Override>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    throw SceneError({{path.string(), 0, 0, "", "cannot read the file (does it exist?)"}});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides);
+}
+
+std::string emit_yaml(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << node;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace scenes

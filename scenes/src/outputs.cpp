@@ -1,0 +1,45 @@
+#include "scenes/outputs.hpp"
+
+#include <cstdio>
+
+#include "scenes/sweep.hpp"
+
+namespace scenes {
+
+std::string timeseries_csv(const TimeSeries& timeseries) {
+  std::string text = csv_line(timeseries.columns) + "\n";
+  char buffer[64];
+  for (const auto& row : timeseries.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      std::snprintf(buffer, sizeof buffer, i ? ",%.10g" : "%.10g", row[i]);
+      text += buffer;
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+void write_run_outputs(const Scene& scene, const RunReport& report, const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  // A stale summary would make a half-rewritten folder look complete.
+  std::filesystem::remove(out_dir / "summary.json");
+
+  // Referenced files travel with the run.
+  std::vector<std::pair<std::filesystem::path, std::string>> renames;
+  for (const auto& file : scene.referenced_files) {
+    const auto inputs = out_dir / "inputs";
+    std::filesystem::create_directories(inputs);
+    const auto target = inputs / file.filename();
+    const auto temporary = std::filesystem::path(target.string() + ".partial");
+    std::filesystem::copy_file(file, temporary, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::rename(temporary, target);
+    renames.emplace_back(file, "inputs/" + file.filename().string());
+  }
+  write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
+  if (scene.write_timeseries)
+    write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
+  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report).dump(2) + "\n");
+  write_file_atomically(out_dir / "summary.json", summary_json(report, scene).dump(2) + "\n");
+}
+
+}  // namespace scenes

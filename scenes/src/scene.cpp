@@ -1,0 +1,523 @@
+#include "scenes/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "hydro/csv.hpp"
+#include "hydro/units.hpp"
+
+namespace scenes {
+
+namespace {
+
+using hydro::deg_to_rad;
+
+// Collects consistency errors against a document.
+class Checks {
+ public:
+  explicit Checks(const Document& document) : document_(document) {}
+  void error(const std::string& path, const std::string& message) {
+    diagnostics_.push_back(document_.diagnostic(path, message));
+  }
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  const Document& document_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+std::string fmt(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+engine::ControlMode control_mode(const std::string& name) {
+  if (name == "scheduled") return engine::ControlMode::scheduled;
+  if (name == "counter_rudder") return engine::ControlMode::counter_rudder;
+  if (name == "bang_bang") return engine::ControlMode::bang_bang;
+  if (name == "pid_heading") return engine::ControlMode::pid_heading;
+  if (name == "los_track") return engine::ControlMode::los_track;
+  return engine::ControlMode::fixed;
+}
+
+engine::PidConfig pid_config(const Document& d, const std::string& prefix) {
+  engine::PidConfig pid;
+  pid.kp = d.number(prefix + ".kp");
+  pid.ki_1_s = d.number(prefix + ".ki_1_s");
+  pid.kd_s = d.number(prefix + ".kd_s");
+  pid.integral_limit_rad_s = d.number(prefix + ".integral_limit_rad_s");
+  return pid;
+}
+
+// The whole conversion; consistency errors go to `checks`.
+void convert(Scene& scene, Checks& checks) {
+  const Document& d = scene.document;
+  engine::ScenarioConfig& c = scene.config;
+
+  // ---- Ship particulars.
+  engine::ShipConfig& ship = c.ship;
+  ship.name = d.text("ship.name");
+  ship.L_m = d.number("ship.length_m");
+  ship.B_m = d.number("ship.breadth_m");
+  ship.d_m = d.number("ship.draft_m");
+  ship.D_m = d.number("ship.depth_m");
+  ship.Cb = d.number("ship.block_coefficient");
+  ship.Cw = d.number("ship.waterplane_coefficient");
+  ship.Cm = d.number("ship.midship_coefficient");
+  ship.GM_m = d.number("ship.gm_m");
+  ship.KG_m = d.number("ship.kg_m");
+  ship.yaw_gyradius_over_L = d.number("ship.yaw_gyradius_L");
+  ship.pitch_gyradius_over_L = d.number("ship.pitch_gyradius_L");
+  ship.friction = d.number("ship.friction");
+  ship.restitution = d.number("ship.restitution");
+  if (ship.d_m >= ship.D_m) {
+    checks.error("ship.draft_m", "the draft " + fmt(ship.d_m) +
+                                     " m must be below the moulded depth ship.depth_m = " + fmt(ship.D_m) +
+                                     " m");
+  }
+  if (ship.GM_m <= 0 && !d.boolean("ship.acknowledge_nonpositive_gm")) {
+    checks.error("ship.gm_m", "GM = " + fmt(ship.GM_m) +
+                                  " m <= 0 makes the ship unstable; expected GM > 0, or set "
+                                  "ship.acknowledge_nonpositive_gm: true to run it anyway");
+  }
+  if (ship.KG_m >= ship.D_m * 2) {
+    checks.error("ship.kg_m", "KG = " + fmt(ship.KG_m) + " m is more than twice the moulded depth " +
+                                  fmt(ship.D_m) + " m; expected G inside the hull or its superstructure");
+  }
+
+  // ---- Initial speed first: the Nomoto prime indices need it.
+  const double speed_m_s = d.has("initial.speed_m_s") ? d.number("initial.speed_m_s")
+                                                      : hydro::knots_to_m_s(d.number("initial.speed_kn"));
+
+  // ---- Hydrodynamic model.
+  engine::HydroModelConfig& hm = ship.hydro;
+  const std::string model = d.text("ship.hydro.model");
+  hm.kind = model == "nomoto" ? engine::HydroModelKind::kNomoto : engine::HydroModelKind::kLinearDerivatives;
+  hm.derivative_source = engine::DerivativeSource::kMatsumuraBuiltin;
+  if (model == "derivatives_csv") {
+    if (!d.has("ship.hydro.derivatives_file")) {
+      checks.error("ship.hydro.model",
+                   "model derivatives_csv needs ship.hydro.derivatives_file (a CSV of prime "
+                   "derivatives)");
+    } else {
+      const auto file = d.file("ship.hydro.derivatives_file");
+      scene.referenced_files.push_back(file);
+      const std::string sign = d.text("ship.hydro.derivatives_rudder_sign");
+      std::optional<hydro::RudderSign> source_sign;
+      if (sign == "starboard_positive") source_sign = hydro::RudderSign::kStarboardPositive;
+      if (sign == "port_positive") source_sign = hydro::RudderSign::kPortPositive;
+      try {
+        hm.derivatives = hydro::load_derivatives(file.string(), source_sign).prime;
+        hm.derivative_source = engine::DerivativeSource::kGiven;
+      } catch (const std::exception& error) {
+        checks.error("ship.hydro.derivatives_file",
+                     std::string("cannot use the derivative table: ") + error.what());
+      }
+    }
+  } else if (d.has("ship.hydro.derivatives_file")) {
+    checks.error("ship.hydro.derivatives_file",
+                 "a derivatives_file is used only with ship.hydro.model: "
+                 "derivatives_csv (model is " +
+                     model + ")");
+  }
+  hm.surge = d.text("ship.hydro.surge") == "hold_speed" ? engine::SurgeModel::kHoldSpeed
+                                                        : engine::SurgeModel::kMatsumuraXZero;
+  const std::string nomoto_source = d.text("ship.hydro.nomoto.source");
+  hm.nomoto_source = nomoto_source == "from_derivatives" ? engine::NomotoSource::kFromDerivatives
+                     : nomoto_source == "motora"         ? engine::NomotoSource::kFromMotoraKn
+                                                         : engine::NomotoSource::kGivenKT;
+  if (d.has("ship.hydro.nomoto.K_per_s")) hm.nomoto_K_per_s = d.number("ship.hydro.nomoto.K_per_s");
+  if (d.has("ship.hydro.nomoto.K_prime"))
+    hm.nomoto_K_per_s = d.number("ship.hydro.nomoto.K_prime") * speed_m_s / ship.L_m;
+  if (d.has("ship.hydro.nomoto.T_s")) hm.nomoto_T_s = d.number("ship.hydro.nomoto.T_s");
+  if (d.has("ship.hydro.nomoto.T_prime"))
+    hm.nomoto_T_s = d.number("ship.hydro.nomoto.T_prime") * ship.L_m / speed_m_s;
+  if (model == "nomoto") {
+    const bool has_K = d.has("ship.hydro.nomoto.K_per_s") || d.has("ship.hydro.nomoto.K_prime");
+    const bool has_T = d.has("ship.hydro.nomoto.T_s") || d.has("ship.hydro.nomoto.T_prime");
+    if (hm.nomoto_source == engine::NomotoSource::kGivenKT && !has_K) {
+      checks.error("ship.hydro.nomoto", "source given needs K_per_s or K_prime");
+    }
+    if (hm.nomoto_source != engine::NomotoSource::kFromDerivatives && !has_T) {
+      checks.error("ship.hydro.nomoto", "source " + nomoto_source + " needs T_s or T_prime");
+    }
+  }
+  hm.motora_normal_force_slope_per_rad = d.number("ship.hydro.nomoto.normal_force_slope_per_rad");
+  hm.motora_yaw_gyradius_over_L = d.number("ship.hydro.nomoto.yaw_gyradius_with_added_L");
+  hm.pivot_point_forward_of_G_over_L = d.number("ship.hydro.nomoto.pivot_point_L");
+  hm.wall_effect = d.boolean("canal.wall_effect.enabled");
+  hm.wall_table = d.text("canal.wall_effect.table") == "wall_increment"
+                      ? engine::WallForceTable::kWallIncrement
+                      : engine::WallForceTable::kBeta0Row;
+  hm.wall_width_correction = d.boolean("canal.wall_effect.width_correction");
+  hm.wall_depth_correction = d.boolean("canal.wall_effect.depth_correction");
+
+  // ---- Rudder, roll, heave/pitch.
+  ship.rudder.area_m2 = d.number("ship.rudder.area_m2");
+  ship.rudder.x_from_G_m = d.number("ship.rudder.x_from_G_m");
+  ship.rudder.height_above_keel_m = d.number("ship.rudder.height_above_keel_m");
+  ship.rudder_actuator.max_angle_rad = deg_to_rad(d.number("ship.rudder.max_angle_deg"));
+  if (d.number("ship.rudder.max_rate_deg_s") > 0) {
+    ship.rudder_actuator.max_rate_rad_s = deg_to_rad(d.number("ship.rudder.max_rate_deg_s"));
+    ship.rudder_actuator.ideal = false;
+  } else {
+    ship.rudder_actuator.ideal = true;  // no lag, as in Matsumura's runs
+  }
+  if (std::abs(ship.rudder.x_from_G_m) > ship.L_m) {
+    checks.error("ship.rudder.x_from_G_m", "the rudder lies " + fmt(ship.rudder.x_from_G_m) +
+                                               " m from G, beyond the ship's length " + fmt(ship.L_m) + " m");
+  }
+  ship.roll.enabled = d.boolean("ship.roll.enabled");
+  ship.roll.gyradius_source = d.text("ship.roll.kappa_estimator") == "nasu_passenger"
+                                  ? engine::RollGyradiusSource::kNasuPassenger
+                                  : engine::RollGyradiusSource::kImo;
+  if (d.has("ship.roll.kappa_m") || d.has("ship.roll.kappa_B")) {
+    if (d.was_given("ship.roll.kappa_estimator")) {
+      checks.error("ship.roll.kappa_estimator",
+                   "give either a kappa (kappa_m / kappa_B) or an estimator, not both");
+    }
+    ship.roll.gyradius_source = engine::RollGyradiusSource::kGiven;
+    ship.roll.gyradius_m =
+        d.has("ship.roll.kappa_m") ? d.number("ship.roll.kappa_m") : d.number("ship.roll.kappa_B") * ship.B_m;
+  }
+  ship.roll.damping_ratio = d.number("ship.roll.damping_ratio");
+  ship.roll.quadratic_damping_N_m_s2 = d.number("ship.roll.quadratic_damping_N_m_s2");
+  ship.roll.hull_force_height_above_keel_over_d = d.number("ship.roll.hull_force_height_over_draft");
+  ship.vertical.enabled = d.boolean("ship.vertical.enabled");
+  ship.vertical.heave_added_mass_ratio = d.number("ship.vertical.heave_added_mass_ratio");
+  ship.vertical.heave_damping_ratio = d.number("ship.vertical.heave_damping_ratio");
+  ship.vertical.pitch_added_inertia_ratio = d.number("ship.vertical.pitch_added_inertia_ratio");
+  ship.vertical.pitch_damping_ratio = d.number("ship.vertical.pitch_damping_ratio");
+  const std::string squat = d.text("ship.vertical.squat");
+  ship.vertical.squat = squat == "none"      ? engine::SquatFormula::kNone
+                        : squat == "barrass" ? engine::SquatFormula::kBarrass
+                                             : engine::SquatFormula::kIcorels;
+  if (d.text("ship.hull.kind") == "mesh") {
+    if (!d.has("ship.hull.mesh_file")) {
+      checks.error("ship.hull.kind", "kind mesh needs ship.hull.mesh_file");
+    } else {
+      scene.referenced_files.push_back(d.file("ship.hull.mesh_file"));
+    }
+  } else if (d.has("ship.hull.mesh_file")) {
+    checks.error("ship.hull.mesh_file", "a mesh_file is used only with ship.hull.kind: mesh");
+  }
+
+  // ---- Canal.
+  engine::CanalConfig& canal = c.canal;
+  canal.width_m = d.has("canal.width_B") ? d.number("canal.width_B") * ship.B_m : d.number("canal.width_m");
+  canal.depth_m = d.has("canal.depth_over_draft") ? d.number("canal.depth_over_draft") * ship.d_m
+                                                  : d.number("canal.depth_m");
+  const std::string width_key = d.has("canal.width_B") ? "canal.width_B" : "canal.width_m";
+  const std::string depth_key = d.has("canal.depth_over_draft") ? "canal.depth_over_draft" : "canal.depth_m";
+  canal.bank_slope = d.number("canal.bank_slope");
+  canal.berm_depth_m = d.number("canal.berm_depth_m");
+  canal.berm_width_m = d.number("canal.berm_width_m");
+  canal.freeboard_m = d.number("canal.freeboard_m");
+  canal.bank_top_width_m = d.number("canal.bank_top_width_m");
+  canal.solid_thickness_m = d.number("canal.solid_thickness_m");
+  canal.start_xy_m = {d.number("canal.start_x_m"), d.number("canal.start_y_m")};
+  canal.start_heading_rad = deg_to_rad(d.number("canal.start_heading_deg"));
+  const YAML::Node centreline = d.at("canal.centreline");
+  double total_length_m = 0;
+  for (std::size_t i = 0; i < centreline.size(); ++i) {
+    const std::string p = "canal.centreline[" + std::to_string(i) + "]";
+    const bool arc = d.text(p + ".kind") == "arc";
+    if (arc) {
+      if (!d.has(p + ".radius_m") || !d.has(p + ".turn_deg")) {
+        checks.error(p, "an arc needs radius_m and turn_deg");
+        continue;
+      }
+      if (d.has(p + ".length_m"))
+        checks.error(p + ".length_m",
+                     "an arc's length follows from radius_m and turn_deg; "
+                     "remove length_m");
+      const double turn_rad = deg_to_rad(d.number(p + ".turn_deg"));
+      if (turn_rad == 0)
+        checks.error(p + ".turn_deg", "an arc must turn (turn_deg != 0); use a straight instead");
+      canal.segments.push_back(engine::CanalSegment::arc(d.number(p + ".radius_m"), turn_rad));
+      total_length_m += d.number(p + ".radius_m") * std::abs(turn_rad);
+    } else {
+      if (!d.has(p + ".length_m")) {
+        checks.error(p, "a straight needs length_m");
+        continue;
+      }
+      if (d.has(p + ".radius_m") || d.has(p + ".turn_deg")) {
+        checks.error(p, "a straight takes only length_m (radius_m / turn_deg are for kind: arc)");
+      }
+      canal.segments.push_back(engine::CanalSegment::straight(d.number(p + ".length_m")));
+      total_length_m += d.number(p + ".length_m");
+    }
+  }
+  if (canal.segments.empty()) {
+    canal.length_m = d.number("canal.length_m");
+    total_length_m = canal.length_m;
+  } else {
+    if (d.was_given("canal.length_m") &&
+        std::abs(d.number("canal.length_m") - total_length_m) > 1e-6 * total_length_m) {
+      checks.error("canal.length_m", "length_m = " + d.text("canal.length_m") +
+                                         " m disagrees with the centreline's total length " +
+                                         fmt(total_length_m) + " m; remove length_m or make them agree");
+    }
+    canal.length_m = 0;
+  }
+  const double half_width_at_draft_m = canal.width_m / 2 - canal.bank_slope * ship.d_m;
+  const double bed_half_width_m = canal.width_m / 2 - canal.bank_slope * canal.depth_m - canal.berm_width_m;
+  if (bed_half_width_m <= 0) {
+    checks.error("canal.bank_slope",
+                 "the banks meet above the bed: b/2 - slope h - berm = " + fmt(bed_half_width_m) +
+                     " m; expected a flat bed (wider canal, gentler slope or shallower depth)");
+  }
+  if (canal.berm_width_m > 0 && (canal.berm_depth_m <= 0 || canal.berm_depth_m >= canal.depth_m)) {
+    checks.error("canal.berm_depth_m",
+                 "a berm needs 0 < berm_depth_m < the canal depth " + fmt(canal.depth_m) + " m");
+  }
+  if (ship.d_m >= canal.depth_m && !d.boolean("initial.allow_grounded_start")) {
+    checks.error(depth_key, "the canal depth " + fmt(canal.depth_m) + " m is not more than the draft " +
+                                fmt(ship.d_m) +
+                                " m: the ship starts aground; expected depth > draft, or set "
+                                "initial.allow_grounded_start: true");
+  }
+
+  // ---- Initial state.
+  engine::InitialState& init = c.initial;
+  init.station_m = d.number("initial.station_m");
+  init.offset_m =
+      d.has("initial.offset_B") ? d.number("initial.offset_B") * ship.B_m : d.number("initial.offset_m");
+  const std::string offset_key = d.has("initial.offset_B") ? "initial.offset_B" : "initial.offset_m";
+  init.heading_rad = deg_to_rad(d.number("initial.heading_deg"));
+  init.speed_m_s = speed_m_s;
+  init.sway_m_s = d.number("initial.sway_m_s");
+  init.yaw_rate_rad_s = deg_to_rad(d.number("initial.yaw_rate_deg_s"));
+  init.roll_rad = deg_to_rad(d.number("initial.roll_deg"));
+  init.heave_offset_m = d.number("initial.heave_offset_m");
+  init.pitch_rad = deg_to_rad(d.number("initial.pitch_deg"));
+  init.rudder_rad = deg_to_rad(d.number("initial.rudder_deg"));
+  if (std::abs(init.offset_m) + ship.B_m / 2 >= half_width_at_draft_m) {
+    checks.error(offset_key, "the offset " + fmt(init.offset_m) + " m puts the hull (half breadth " +
+                                 fmt(ship.B_m / 2) + " m) into the bank: expected |offset| < " +
+                                 fmt(half_width_at_draft_m - ship.B_m / 2) +
+                                 " m (b/2 = " + fmt(canal.width_m / 2) + " m at the waterline, " +
+                                 fmt(half_width_at_draft_m) + " m at the draft)");
+  }
+  if (init.station_m >= total_length_m) {
+    checks.error("initial.station_m", "the start station " + fmt(init.station_m) +
+                                          " m is not inside the canal (length " + fmt(total_length_m) +
+                                          " m)");
+  }
+  if (std::abs(init.rudder_rad) > ship.rudder_actuator.max_angle_rad + 1e-12) {
+    checks.error("initial.rudder_deg", "exceeds the hard-over angle ship.rudder.max_angle_deg");
+  }
+
+  // ---- Control.
+  engine::ControlConfig& control = c.control;
+  control.mode = control_mode(d.text("control.controller"));
+  control.fixed_rudder_rad = deg_to_rad(d.number("control.rudder_deg"));
+  control.max_command_rad = deg_to_rad(d.number("control.max_command_deg"));
+  control.schedule.interpolation = d.text("control.schedule.interpolation") == "linear"
+                                       ? engine::ScheduleConfig::Interpolation::linear
+                                       : engine::ScheduleConfig::Interpolation::step;
+  const YAML::Node points = d.at("control.schedule.points");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string p = "control.schedule.points[" + std::to_string(i) + "]";
+    engine::SchedulePoint point;
+    point.time_s = d.number(p + ".time_s");
+    point.rudder_rad = deg_to_rad(d.number(p + ".rudder_deg"));
+    if (!control.schedule.points.empty() && point.time_s <= control.schedule.points.back().time_s) {
+      checks.error(p + ".time_s", "times must increase strictly along the schedule");
+    }
+    control.schedule.points.push_back(point);
+  }
+  if (control.mode == engine::ControlMode::scheduled && control.schedule.points.empty()) {
+    checks.error("control.schedule.points", "controller scheduled needs at least one point");
+  }
+  control.bang_bang.rudder_rad = deg_to_rad(d.number("control.bang_bang.rudder_deg"));
+  control.bang_bang.heading_threshold_rad = deg_to_rad(d.number("control.bang_bang.heading_threshold_deg"));
+  control.bang_bang.displacement_threshold_m =
+      d.has("control.bang_bang.displacement_threshold_m")
+          ? d.number("control.bang_bang.displacement_threshold_m")
+          : d.number("control.bang_bang.displacement_threshold_B") * ship.B_m;
+  control.pid_heading.relative_to_axis = d.boolean("control.pid_heading.relative_to_axis");
+  control.pid_heading.setpoint_rad = deg_to_rad(d.number("control.pid_heading.setpoint_deg"));
+  control.pid_heading.pid = pid_config(d, "control.pid_heading");
+  control.los.lookahead_m = d.number("control.los_track.lookahead_m");
+  control.los.track_offset_m = d.number("control.los_track.track_offset_m");
+  control.los.pid = pid_config(d, "control.los_track");
+  const double max_angle_deg = d.number("ship.rudder.max_angle_deg");
+  if (control.mode == engine::ControlMode::fixed &&
+      std::abs(d.number("control.rudder_deg")) > max_angle_deg) {
+    checks.error("control.rudder_deg", "the fixed rudder " + d.text("control.rudder_deg") +
+                                           " deg exceeds the hard-over angle ship.rudder.max_angle_deg = " +
+                                           fmt(max_angle_deg) + " deg");
+  }
+  if (control.mode == engine::ControlMode::bang_bang &&
+      d.number("control.bang_bang.rudder_deg") > max_angle_deg) {
+    checks.error("control.bang_bang.rudder_deg",
+                 "exceeds the hard-over angle ship.rudder.max_angle_deg = " + fmt(max_angle_deg) + " deg");
+  }
+
+  // ---- Run, recorder, environment.
+  c.run.duration_s = d.number("run.duration_s");
+  c.run.time_step_s = d.number("run.time_step_s");
+  c.run.substeps = d.integer("run.substeps");
+  c.run.stop.at_limit_line = d.boolean("run.stop.at_limit_line");
+  c.run.stop.max_yaw_rate_rad_s = deg_to_rad(d.number("run.stop.max_yaw_rate_deg_s"));
+  c.run.stop.max_distance_m = d.has("run.stop.max_distance_L")
+                                  ? d.number("run.stop.max_distance_L") * ship.L_m
+                                  : d.number("run.stop.max_distance_m");
+  c.run.stop.on_collision = d.boolean("run.stop.on_collision");
+  c.run.stop.on_grounding = d.boolean("run.stop.on_grounding");
+  c.run.stop.at_canal_end = d.boolean("run.stop.at_canal_end");
+  if (c.run.duration_s / c.run.time_step_s > 1e7) {
+    checks.error("run.time_step_s",
+                 "duration_s / time_step_s = " + fmt(c.run.duration_s / c.run.time_step_s) +
+                     " steps; expected at most 1e7 (use a longer step or a shorter run)");
+  }
+  c.recorder.enabled = d.boolean("outputs.timeseries");
+  c.recorder.output_interval_s = d.number("outputs.interval_s");
+  if (c.recorder.output_interval_s < c.run.time_step_s) {
+    checks.error("outputs.interval_s",
+                 "the sample spacing " + d.text("outputs.interval_s") +
+                     " s is shorter than run.time_step_s = " + d.text("run.time_step_s") + " s");
+  }
+  c.environment.water_density_kg_m3 = d.number("environment.water_density_kg_m3");
+  c.environment.gravity_m_s2 = d.number("environment.gravity_m_s2");
+  scene.write_timeseries = d.boolean("outputs.timeseries");
+  scene.write_events = d.boolean("outputs.events");
+
+  // ---- Engine choice.
+  scene.engine = d.text("run.engine") == "reference" ? EngineKind::kReference : EngineKind::kBullet;
+  const std::string scheme = d.text("run.reference_scheme");
+  scene.reference_scheme = scheme == "rk4"             ? hydro::IntegrationScheme::kRk4
+                           : scheme == "forward_euler" ? hydro::IntegrationScheme::kForwardEuler
+                                                       : hydro::IntegrationScheme::kPaperEuler;
+  if (scene.engine == EngineKind::kReference) {
+    if (hm.kind != engine::HydroModelKind::kLinearDerivatives) {
+      checks.error("run.engine",
+                   "the reference engine integrates the linear sway-yaw model only; ship.hydro.model "
+                   "must be matsumura or derivatives_csv");
+    }
+    for (const auto& segment : canal.segments) {
+      if (segment.kind == engine::CanalSegment::Kind::arc) {
+        checks.error("run.engine",
+                     "the reference engine needs a straight canal (canal.centreline has an arc)");
+        break;
+      }
+    }
+    if (canal.bank_slope != 0 || canal.berm_width_m != 0) {
+      checks.error("run.engine", "the reference engine needs a rectangular canal (bank_slope 0, no berm)");
+    }
+    if (control.mode != engine::ControlMode::fixed && control.mode != engine::ControlMode::counter_rudder &&
+        control.mode != engine::ControlMode::bang_bang) {
+      checks.error("run.engine", "the reference engine steers only with fixed, counter_rudder or bang_bang");
+    }
+    if (hm.surge != engine::SurgeModel::kMatsumuraXZero) {
+      checks.error("run.engine",
+                   "the reference engine integrates surge as u' = r v only (ship.hydro.surge x_zero)");
+    }
+  }
+}
+
+Scene finish(Document document) {
+  Scene scene;
+  scene.document = std::move(document);
+  Checks checks(scene.document);
+  convert(scene, checks);
+  if (!checks.diagnostics().empty()) throw SceneError(checks.diagnostics());
+  return scene;
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path, const std::vector<Override>& overrides) {
+  return finish(load_document(path, scene_schema(), overrides));
+}
+
+Scene parse_scene(const std::string& text, const std::string& source_name,
+                  const std::filesystem::path& directory, const std::vector<Override>& overrides) {
+  return finish(parse_document(text, source_name, directory, scene_schema(), overrides));
+}
+
+std::string resolved_yaml(const Scene& scene,
+                          const std::vector<std::pair<std::filesystem::path, std::string>>& rename) {
+  YAML::Node tree = YAML::Clone(scene.document.resolved);
+  for (const char* key : {"ship.hydro.derivatives_file", "ship.hull.mesh_file"}) {
+    if (!scene.document.has(key)) continue;
+    const auto absolute = scene.document.file(key);
+    std::string replacement = absolute.string();
+    for (const auto& [from, to] : rename) {
+      if (from == absolute) replacement = to;
+    }
+    const auto segments = split_key_path(key);
+    YAML::Node node = tree;
+    for (std::size_t i = 0; i + 1 < segments.size(); ++i) node = node[segments[i].name];
+    node[segments.back().name] = replacement;
+  }
+  return "# Resolved scene: every key of format 1 with its default filled in.\n# Source: " +
+         scene.document.source_name + "\n" + emit_yaml(tree);
+}
+
+ReferenceSetup reference_setup(const Scene& scene) {
+  const auto& c = scene.config;
+  ReferenceSetup setup;
+  hydro::SwayYawShip ship = hydro::matsumura_tanker();
+  ship.length_m = c.ship.L_m;
+  ship.beam_m = c.ship.B_m;
+  ship.draft_m = c.ship.d_m;
+  if (c.ship.hydro.derivative_source == engine::DerivativeSource::kGiven)
+    ship.derivatives = c.ship.hydro.derivatives;
+  setup.model.ship = ship;
+  setup.model.width_over_beam = c.canal.width_m / c.ship.B_m;
+  setup.model.depth_over_draft = c.canal.depth_m / c.ship.d_m;
+  setup.model.wall_mode = c.ship.hydro.wall_table == engine::WallForceTable::kWallIncrement
+                              ? hydro::WallForceMode::kWallIncrement
+                              : hydro::WallForceMode::kBeta0Row;
+  setup.model.wall_forces = c.ship.hydro.wall_effect;
+  setup.model.density_kg_m3 = c.environment.water_density_kg_m3;
+  setup.speed_m_s = c.initial.speed_m_s;
+
+  hydro::ReferenceRunSettings& run = setup.run;
+  run.start_offset_m = c.initial.offset_m;
+  run.start_heading_rad = c.initial.heading_rad;
+  run.time_step_s = c.run.time_step_s;
+  run.scheme = scene.reference_scheme;
+  switch (c.control.mode) {
+    case engine::ControlMode::counter_rudder:
+      run.steering.mode = hydro::SteeringMode::kCounterRudder;
+      break;
+    case engine::ControlMode::bang_bang:
+      run.steering.mode = hydro::SteeringMode::kBangBang;
+      break;
+    default:
+      run.steering.mode = hydro::SteeringMode::kFixed;
+      break;
+  }
+  const double max_rad = std::min(c.control.max_command_rad, c.ship.rudder_actuator.max_angle_rad);
+  run.steering.fixed_rudder_rad = std::clamp(c.control.fixed_rudder_rad, -max_rad, max_rad);
+  run.steering.max_rudder_rad = max_rad;
+  run.steering.bang_bang_rudder_rad = std::min(c.control.bang_bang.rudder_rad, max_rad);
+  run.steering.heading_threshold_rad = c.control.bang_bang.heading_threshold_rad;
+  run.steering.displacement_threshold_over_beam = c.control.bang_bang.displacement_threshold_m / c.ship.B_m;
+  run.max_yaw_rate_rad_s = c.run.stop.max_yaw_rate_rad_s > 0 ? c.run.stop.max_yaw_rate_rad_s
+                                                             : std::numeric_limits<double>::infinity();
+  run.stop_at_limit_line = c.run.stop.at_limit_line;
+  double max_distance_m =
+      c.run.stop.max_distance_m > 0 ? c.run.stop.max_distance_m : std::numeric_limits<double>::infinity();
+  if (c.run.stop.at_canal_end) {
+    double length_m = c.canal.length_m;
+    if (!c.canal.segments.empty()) {
+      length_m = 0;
+      for (const auto& segment : c.canal.segments) length_m += segment.length_m;
+    }
+    max_distance_m = std::min(max_distance_m, length_m - c.initial.station_m);
+  }
+  run.max_distance_m = max_distance_m;
+  run.max_time_s = c.run.duration_s;
+  const double every = std::round(c.recorder.output_interval_s / c.run.time_step_s);
+  run.record_every = c.recorder.enabled ? static_cast<std::size_t>(std::max(1.0, every)) : 0;
+  return setup;
+}
+
+}  // namespace scenes

@@ -1,0 +1,524 @@
+#include "scenes/schema.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "scenes/document.hpp"
+
+namespace scenes {
+
+namespace {
+
+// A small builder so the schema below reads as a table.
+struct K {
+  KeySpec s;
+  K& gt(double v) {
+    s.min = v;
+    s.min_exclusive = true;
+    return *this;
+  }
+  K& ge(double v) {
+    s.min = v;
+    s.min_exclusive = false;
+    return *this;
+  }
+  K& lt(double v) {
+    s.max = v;
+    s.max_exclusive = true;
+    return *this;
+  }
+  K& le(double v) {
+    s.max = v;
+    s.max_exclusive = false;
+    return *this;
+  }
+  K& alt(std::vector<std::string> names) {
+    s.alternatives = std::move(names);
+    return *this;
+  }
+  K& required() {
+    s.required = true;
+    return *this;
+  }
+  operator KeySpec() const { return s; }  // NOLINT(google-explicit-constructor)
+};
+
+K num(std::string name, std::string unit, std::optional<std::string> def, std::string doc) {
+  K k;
+  k.s.name = std::move(name);
+  k.s.kind = KeyKind::kNumber;
+  k.s.unit = std::move(unit);
+  k.s.default_text = std::move(def);
+  k.s.doc = std::move(doc);
+  return k;
+}
+K integer(std::string name, std::optional<std::string> def, std::string doc) {
+  K k = num(std::move(name), "-", std::move(def), std::move(doc));
+  k.s.kind = KeyKind::kInteger;
+  return k;
+}
+K boolean(std::string name, bool def, std::string doc) {
+  K k;
+  k.s.name = std::move(name);
+  k.s.kind = KeyKind::kBoolean;
+  k.s.default_text = def ? "true" : "false";
+  k.s.doc = std::move(doc);
+  return k;
+}
+K choice(std::string name, std::vector<std::string> choices, std::string def, std::string doc) {
+  K k;
+  k.s.name = std::move(name);
+  k.s.kind = KeyKind::kEnum;
+  k.s.choices = std::move(choices);
+  k.s.default_text = std::move(def);
+  k.s.doc = std::move(doc);
+  return k;
+}
+K text(std::string name, std::optional<std::string> def, std::string doc) {
+  K k;
+  k.s.name = std::move(name);
+  k.s.kind = KeyKind::kString;
+  k.s.default_text = std::move(def);
+  k.s.doc = std::move(doc);
+  return k;
+}
+K path(std::string name, std::string doc) {
+  K k;
+  k.s.name = std::move(name);
+  k.s.kind = KeyKind::kPath;
+  k.s.doc = std::move(doc);
+  return k;
+}
+KeySpec section(std::string name, std::string doc, std::vector<KeySpec> children) {
+  KeySpec s;
+  s.name = std::move(name);
+  s.kind = KeyKind::kSection;
+  s.doc = std::move(doc);
+  s.children = std::move(children);
+  return s;
+}
+KeySpec list(std::string name, std::string doc, std::vector<KeySpec> children) {
+  KeySpec s = section(std::move(name), std::move(doc), std::move(children));
+  s.kind = KeyKind::kSectionList;
+  s.min = 0;
+  return s;
+}
+
+KeySpec pid_keys_section(std::string name, std::string doc, std::vector<KeySpec> extra) {
+  std::vector<KeySpec> keys = std::move(extra);
+  keys.push_back(num("kp", "rad/rad", "1", "rudder per heading error").ge(0).le(100));
+  keys.push_back(num("ki_1_s", "1/s", "0", "rudder per integrated heading error").ge(0).le(100));
+  keys.push_back(num("kd_s", "s", "10", "rudder per yaw rate (derivative on r)").ge(0).le(1000));
+  keys.push_back(num("integral_limit_rad_s", "rad s", "1", "bound of the integrated heading error").gt(0));
+  return section(std::move(name), std::move(doc), std::move(keys));
+}
+
+KeySpec build_scene_schema() {
+  KeySpec root;
+  root.name = "";
+  root.kind = KeyKind::kSection;
+  root.doc = "a scene";
+  root.children = {
+      integer("format", std::nullopt, "scene format version; must be 1").ge(1).le(1).required(),
+      text("name", "unnamed", "a short name, used in reports"),
+      text("description", "", "free text"),
+      section(
+          "ship", "main particulars, loading condition, hydrodynamic model, rudder, roll, heave/pitch, hull",
+          {
+              text("name", "matsumura_tanker", "the ship's name, used in reports"),
+              num("length_m", "m", "300", "length between perpendiculars L").gt(0).le(600),
+              num("breadth_m", "m", "50", "moulded breadth B").gt(0).le(100),
+              num("draft_m", "m", "19", "draft d, even keel").gt(0).le(40),
+              num("depth_m", "m", "25", "moulded depth D (keel to deck), > draft").gt(0).le(80),
+              num("block_coefficient", "-", "0.80", "C_b at the draft (Matsumura's tanker: 0.80 assumed)")
+                  .gt(0)
+                  .le(1),
+              num("waterplane_coefficient", "-", "0.88", "C_w").gt(0).le(1),
+              num("midship_coefficient", "-", "0.99", "C_m").gt(0).le(1),
+              num("gm_m", "m", "5.0",
+                  "transverse metacentric height GM; <= 0 needs acknowledge_nonpositive_gm")
+                  .ge(-50)
+                  .le(50),
+              boolean("acknowledge_nonpositive_gm", false, "allow GM <= 0 (an unstable or neutral ship)"),
+              num("kg_m", "m", "13.0", "centre of gravity above the keel KG").gt(0).le(80),
+              num("yaw_gyradius_L", "L", "0.25", "rigid-body yaw radius of gyration kappa_z / L").gt(0).lt(1),
+              num("pitch_gyradius_L", "L", "0.25", "rigid-body pitch radius of gyration kappa_y / L")
+                  .gt(0)
+                  .lt(1),
+              num("friction", "-", "0.3", "Coulomb friction of the hull against banks and bed").ge(0).le(2),
+              num("restitution", "-", "0.0", "restitution of hull contacts").ge(0).le(1),
+              section(
+                  "hydro", "the manoeuvring model and its data",
+                  {
+                      choice("model", {"matsumura", "derivatives_csv", "nomoto"}, "matsumura",
+                             "matsumura: built-in linear derivatives of Matsumura 1977 table 3-1; "
+                             "derivatives_csv: linear derivatives from derivatives_file; nomoto: first-order "
+                             "K-T model (see nomoto)"),
+                      path("derivatives_file",
+                           "CSV of prime derivatives (columns name,value; the layout of "
+                           "hydro/data/matsumura_derivatives.csv); model derivatives_csv only"),
+                      choice(
+                          "derivatives_rudder_sign", {"from_file", "starboard_positive", "port_positive"},
+                          "from_file",
+                          "rudder sign of the file's numbers; from_file reads its 'SOURCE SIGN CONVENTION' "
+                          "comment"),
+                      choice("surge", {"x_zero", "hold_speed"}, "x_zero",
+                             "x_zero: X = 0, u' = r v (Matsumura eq. 10); hold_speed: u held at the initial "
+                             "speed"),
+                      section("nomoto", "Nomoto first-order model (model: nomoto)",
+                              {
+                                  choice("source", {"given", "from_derivatives", "motora"}, "given",
+                                         "given: K and T below; from_derivatives: from Matsumura's "
+                                         "derivatives; motora: K = k_n T with k_n from Motora eq. 11"),
+                                  num("K_per_s", "1/s", std::nullopt, "gain K at the initial speed")
+                                      .gt(0)
+                                      .le(10)
+                                      .alt({"K_prime"}),
+                                  num("K_prime", "-", std::nullopt, "gain K' = K L / V")
+                                      .gt(0)
+                                      .le(100)
+                                      .alt({"K_per_s"}),
+                                  num("T_s", "s", std::nullopt, "time constant T at the initial speed")
+                                      .gt(0)
+                                      .le(10000)
+                                      .alt({"T_prime"}),
+                                  num("T_prime", "-", std::nullopt, "time constant T' = T V / L")
+                                      .gt(0)
+                                      .le(100)
+                                      .alt({"T_s"}),
+                                  num("normal_force_slope_per_rad", "1/rad", "2.05",
+                                      "rudder normal-force slope C_n/delta behind the hull (Motora)")
+                                      .gt(0)
+                                      .le(10),
+                                  num("yaw_gyradius_with_added_L", "L", "0.3333333333",
+                                      "kappa_z / L including added inertia (Motora: 1/3)")
+                                      .gt(0)
+                                      .lt(1),
+                                  num("pivot_point_L", "L", "0.4",
+                                      "pivot point forward of G, l_p / L, giving the sway v = -l_p r")
+                                      .ge(-1)
+                                      .le(1),
+                              }),
+                  }),
+              section("rudder", "rudder geometry and steering gear",
+                      {
+                          num("area_m2", "m^2", "0", "rudder area A_R; 0 = L d / 60").ge(0).le(1000),
+                          num("x_from_G_m", "m", "0", "centre of pressure, body x (negative aft); 0 = -L/2")
+                              .ge(-600)
+                              .le(600),
+                          num("height_above_keel_m", "m", "-1",
+                              "centre of pressure above the baseline; < 0 = 0.4 d")
+                              .le(80),
+                          num("max_angle_deg", "deg", "35", "hard-over angle").gt(0).le(90),
+                          num("max_rate_deg_s", "deg/s", "2.3", "steering-gear rate; 0 = ideal (no lag)")
+                              .ge(0)
+                              .le(90),
+                      }),
+              section("roll", "roll: restoring from GM, inertia from the radius of gyration kappa",
+                      {
+                          boolean("enabled", true, "false locks roll at 0"),
+                          choice("kappa_estimator", {"imo", "nasu_passenger"}, "imo",
+                                 "estimator of kappa when kappa_m / kappa_B is not given: IMO A.562 or "
+                                 "Nasu (4-2)"),
+                          num("kappa_m", "m", std::nullopt, "roll radius of gyration incl. added inertia")
+                              .gt(0)
+                              .le(100)
+                              .alt({"kappa_B"}),
+                          num("kappa_B", "B", std::nullopt, "kappa / B").gt(0).le(1).alt({"kappa_m"}),
+                          num("damping_ratio", "-", "0.05", "linear roll damping, fraction of critical")
+                              .ge(0)
+                              .le(2),
+                          num("quadratic_damping_N_m_s2", "N m s^2", "0", "quadratic damping b2 in -b2 |p| p")
+                              .ge(0),
+                          num("hull_force_height_over_draft", "d", "0.5",
+                              "height above the keel of the hull's lateral force, / d")
+                              .ge(0)
+                              .le(1),
+                      }),
+              section("vertical", "heave and pitch about the floating equilibrium",
+                      {
+                          boolean("enabled", true, "false locks heave and pitch"),
+                          num("heave_added_mass_ratio", "-", "1.0", "a33 / M").ge(0).le(10),
+                          num("heave_damping_ratio", "-", "0.5", "fraction of critical").ge(0).le(5),
+                          num("pitch_added_inertia_ratio", "-", "1.0", "a55 / I_yy").ge(0).le(10),
+                          num("pitch_damping_ratio", "-", "0.5", "fraction of critical").ge(0).le(5),
+                          choice("squat", {"icorels", "barrass", "none"}, "icorels",
+                                 "squat formula (sinkage and trim in shallow water)"),
+                      }),
+              section("hull", "the hull's shape",
+                      {
+                          choice("kind", {"generated", "mesh"}, "generated",
+                                 "generated: Nasu's parametric hull from the particulars; mesh: mesh_file"),
+                          path("mesh_file", "hull mesh asset (kind mesh), relative to the scene file"),
+                          choice("mesh_up_axis", {"z_down", "z_up", "y_up"}, "z_down",
+                                 "the mesh file's vertical axis; turned into this code's z-down frame once"),
+                          num("mesh_scale", "-", "1", "scale from mesh units to m").gt(0).le(1000),
+                      }),
+          }),
+      section(
+          "canal", "cross-section, centreline and bank effect",
+          {
+              num("length_m", "m", "3000", "axis length of a straight canal (when centreline is empty)")
+                  .gt(0)
+                  .le(1e6),
+              num("width_m", "m", "240", "width b at the waterline, bank to bank")
+                  .gt(0)
+                  .le(1e4)
+                  .alt({"width_B"}),
+              num("width_B", "B", std::nullopt, "width b / B").gt(0).le(200).alt({"width_m"}),
+              num("depth_m", "m", "150", "still-water depth h").gt(0).le(1e4).alt({"depth_over_draft"}),
+              num("depth_over_draft", "d", std::nullopt, "depth h / d").gt(0).le(500).alt({"depth_m"}),
+              num("bank_slope", "m/m", "0", "horizontal run per unit depth of each bank; 0 = vertical walls")
+                  .ge(0)
+                  .le(20),
+              num("berm_depth_m", "m", "0", "depth of a berm shelf below the surface").ge(0),
+              num("berm_width_m", "m", "0", "width of the berm shelf on each side; 0 = no berm").ge(0),
+              num("freeboard_m", "m", "5", "height of the bank tops above the water").gt(0).le(100),
+              num("bank_top_width_m", "m", "20", "flat bank top beyond the slope").gt(0).le(1e4),
+              num("solid_thickness_m", "m", "20", "thickness of bank and bed solids").gt(0).le(1e4),
+              num("start_x_m", "m", "0", "earth x of the axis start"),
+              num("start_y_m", "m", "0", "earth y of the axis start"),
+              num("start_heading_deg", "deg", "0", "axis heading at the start").ge(-360).le(360),
+              list("centreline", "centreline pieces from start to end; empty = one straight of length_m",
+                   {
+                       choice("kind", {"straight", "arc"}, "straight", "a straight or a circular arc"),
+                       num("length_m", "m", std::nullopt, "straight: axis length").gt(0).le(1e6),
+                       num("radius_m", "m", std::nullopt, "arc: radius of the axis").gt(0).le(1e6),
+                       num("turn_deg", "deg", std::nullopt, "arc: change of heading, + to starboard")
+                           .ge(-359)
+                           .le(359),
+                   }),
+              section(
+                  "wall_effect", "bank (side-wall) forces, Matsumura 1977",
+                  {
+                      boolean("enabled", true, "false: no bank forces"),
+                      choice(
+                          "table", {"beta0_row", "wall_increment"}, "beta0_row",
+                          "beta0_row: C(y, 0) as the paper's runs; wall_increment: C(y, beta) - C(0, beta)"),
+                      boolean("width_correction", true, "Schoenherr width factor a_n / a_4.8"),
+                      boolean("depth_correction", true, "depth factor alpha(h/d) / alpha(7.9)"),
+                  }),
+          }),
+      section(
+          "initial", "the state at t = 0",
+          {
+              num("station_m", "m", "0", "along the canal axis from its start").ge(0),
+              num("offset_m", "m", "0", "G's lateral offset from the axis, + starboard")
+                  .ge(-1e4)
+                  .le(1e4)
+                  .alt({"offset_B"}),
+              num("offset_B", "B", std::nullopt, "offset / B").ge(-200).le(200).alt({"offset_m"}),
+              num("heading_deg", "deg", "0", "heading relative to the axis, + bow to starboard")
+                  .ge(-180)
+                  .le(180),
+              num("speed_kn", "kn", "8", "surge speed u").gt(0).le(40).alt({"speed_m_s"}),
+              num("speed_m_s", "m/s", std::nullopt, "surge speed u").gt(0).le(20).alt({"speed_kn"}),
+              num("sway_m_s", "m/s", "0", "sway velocity v, + starboard").ge(-20).le(20),
+              num("yaw_rate_deg_s", "deg/s", "0", "yaw rate r, + bow to starboard").ge(-30).le(30),
+              num("roll_deg", "deg", "0", "roll angle, + starboard down").ge(-60).le(60),
+              num("heave_offset_m", "m", "0", "G below its floating equilibrium (+ down)").ge(-50).le(50),
+              num("pitch_deg", "deg", "0", "pitch relative to the floating trim, + bow up").ge(-30).le(30),
+              num("rudder_deg", "deg", "0", "rudder angle at t = 0").ge(-90).le(90),
+              boolean("allow_grounded_start", false, "allow draft >= canal depth at the start"),
+          }),
+      section(
+          "control", "the rudder controller",
+          {
+              choice("controller",
+                     {"fixed", "scheduled", "counter_rudder", "bang_bang", "pid_heading", "los_track"},
+                     "fixed", "which controller steers"),
+              num("rudder_deg", "deg", "0", "fixed: the rudder angle").ge(-90).le(90),
+              num("max_command_deg", "deg", "35", "every controller clamps its command to +- this")
+                  .gt(0)
+                  .le(90),
+              section("schedule", "scheduled: rudder from a time table",
+                      {
+                          choice("interpolation", {"step", "linear"}, "step", "between the rows"),
+                          list("points", "rows, times strictly increasing",
+                               {
+                                   num("time_s", "s", std::nullopt, "from this time on").ge(0).required(),
+                                   num("rudder_deg", "deg", std::nullopt, "commanded angle")
+                                       .ge(-90)
+                                       .le(90)
+                                       .required(),
+                               }),
+                      }),
+              section(
+                  "bang_bang", "Matsumura's STEER rule (section 4-2)",
+                  {
+                      num("rudder_deg", "deg", "35", "rudder delta_s (paper: 7.5, 15, 35)").gt(0).le(90),
+                      num("heading_threshold_deg", "deg", "1", "|psi| >= this: oppose the heading")
+                          .gt(0)
+                          .le(90),
+                      num("displacement_threshold_B", "B", "0.5", "|y - y0| >= this: oppose the displacement")
+                          .gt(0)
+                          .le(100)
+                          .alt({"displacement_threshold_m"}),
+                      num("displacement_threshold_m", "m", std::nullopt, "the same in m")
+                          .gt(0)
+                          .le(1e4)
+                          .alt({"displacement_threshold_B"}),
+                  }),
+              pid_keys_section(
+                  "pid_heading", "PID heading autopilot",
+                  {boolean("relative_to_axis", true, "hold the heading relative to the canal axis"),
+                   num("setpoint_deg", "deg", "0", "desired heading").ge(-180).le(180)}),
+              pid_keys_section("los_track", "line-of-sight track keeping",
+                               {num("lookahead_m", "m", "600", "lookahead distance").gt(0).le(1e5),
+                                num("track_offset_m", "m", "0", "track offset from the axis, + starboard")
+                                    .ge(-1e4)
+                                    .le(1e4)}),
+          }),
+      section(
+          "run", "integration and stop conditions",
+          {
+              choice("engine", {"bullet", "reference"}, "bullet",
+                     "bullet: the 6-DOF Bullet engine; reference: the plain 3-DOF reference integrator "
+                     "(linear derivatives, straight rectangular canal, fixed/counter_rudder/bang_bang)"),
+              choice("reference_scheme", {"paper_euler", "forward_euler", "rk4"}, "paper_euler",
+                     "integration scheme of the reference engine (paper_euler = Appendix III)"),
+              num("duration_s", "s", "1200", "simulated time limit").gt(0).le(1e6),
+              num("time_step_s", "s", "0.05", "one step").gt(0).le(10),
+              integer("substeps", "5", "Bullet substeps per step").ge(1).le(100),
+              section(
+                  "stop",
+                  "the first condition that fires ends the run",
+                  {
+                      boolean("at_limit_line", true, "|y| > b/2 - B (Matsumura's limit line)"),
+                      num("max_yaw_rate_deg_s", "deg/s", "6", "|r| above this stops; 0 = off").ge(0).le(90),
+                      num("max_distance_m", "m", "0", "distance along the canal; 0 = off")
+                          .ge(0)
+                          .alt({"max_distance_L"}),
+                      num("max_distance_L", "L", std::nullopt, "the same in ship lengths")
+                          .ge(0)
+                          .alt({"max_distance_m"}),
+                      boolean("on_collision", false, "first hull-bank contact"),
+                      boolean("on_grounding", false, "first hull-bed contact"),
+                      boolean("at_canal_end", true, "the station passes the canal's end"),
+                  }),
+          }),
+      section("environment", "water and gravity",
+              {
+                  num("water_density_kg_m3", "kg/m^3", "1025", "rho").ge(900).le(1100),
+                  num("gravity_m_s2", "m/s^2", "9.81", "g").ge(9).le(10),
+              }),
+      section("outputs", "what shipsim run writes",
+              {
+                  boolean("timeseries", true, "write timeseries.csv"),
+                  num("interval_s", "s", "1", "sample spacing (rounded to whole steps)").gt(0).le(3600),
+                  boolean("events", true, "write events.json"),
+              }),
+  };
+  return root;
+}
+
+void reference_section(const KeySpec& spec, const std::string& prefix, std::ostringstream& out) {
+  std::vector<const KeySpec*> subsections;
+  out << "\n### `" << (prefix.empty() ? "(top level)" : prefix) << "`"
+      << (spec.kind == KeyKind::kSectionList ? " (a list; each entry has these keys)" : "") << "\n\n"
+      << (spec.doc.empty() ? "" : spec.doc + ".\n\n") << "| key | type | unit | default | range | meaning |\n"
+      << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& child : spec.children) {
+    std::string type;
+    switch (child.kind) {
+      case KeyKind::kSection:
+        type = "section";
+        break;
+      case KeyKind::kSectionList:
+        type = "list";
+        break;
+      case KeyKind::kNumber:
+        type = "number";
+        break;
+      case KeyKind::kInteger:
+        type = "integer";
+        break;
+      case KeyKind::kBoolean:
+        type = "bool";
+        break;
+      case KeyKind::kEnum:
+        type = "enum";
+        break;
+      case KeyKind::kString:
+        type = "text";
+        break;
+      case KeyKind::kPath:
+        type = "path";
+        break;
+    }
+    std::string range = range_text(child);
+    if (child.kind == KeyKind::kEnum) {
+      for (const auto& c : child.choices) range += (range.empty() ? "" : ", ") + std::string("`") + c + "`";
+    }
+    std::string def = child.required       ? "(required)"
+                      : child.default_text ? "`" + *child.default_text + "`"
+                                           : "-";
+    if (child.kind == KeyKind::kSection) def = "";
+    if (child.kind == KeyKind::kSectionList) def = "`[]`";
+    if (def == "``") def = "`\"\"`";
+    std::string doc = child.doc;
+    if (!child.alternatives.empty()) {
+      doc += "; alternative to";
+      for (const auto& a : child.alternatives) doc += " `" + a + "`";
+    }
+    out << "| `" << child.name << "` | " << type << " | " << (child.unit.empty() ? "" : child.unit) << " | "
+        << def << " | " << range << " | " << doc << " |\n";
+    if (child.kind == KeyKind::kSection || child.kind == KeyKind::kSectionList) subsections.push_back(&child);
+  }
+  for (const auto* child : subsections) {
+    reference_section(*child, prefix.empty() ? child->name : prefix + "." + child->name, out);
+  }
+}
+
+std::string format_bound(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+const KeySpec& scene_schema() {
+  static const KeySpec schema = build_scene_schema();
+  return schema;
+}
+
+const KeySpec* find_key(const KeySpec& root, const std::string& key_path) {
+  const KeySpec* spec = &root;
+  for (const auto& segment : split_key_path(key_path)) {
+    const KeySpec* next = nullptr;
+    for (const auto& child : spec->children) {
+      if (child.name == segment.name) next = &child;
+    }
+    if (!next) return nullptr;
+    spec = next;
+  }
+  return spec == &root ? nullptr : spec;
+}
+
+std::string range_text(const KeySpec& spec) {
+  if (spec.kind != KeyKind::kNumber && spec.kind != KeyKind::kInteger) return "";
+  const bool has_min = std::isfinite(spec.min);
+  const bool has_max = std::isfinite(spec.max);
+  if (has_min && has_max) {
+    if (spec.min == spec.max) return format_bound(spec.min);
+    if (!spec.min_exclusive && !spec.max_exclusive)
+      return format_bound(spec.min) + " .. " + format_bound(spec.max);
+    return std::string(spec.min_exclusive ? "> " : ">= ") + format_bound(spec.min) + " and " +
+           (spec.max_exclusive ? "< " : "<= ") + format_bound(spec.max);
+  }
+  if (has_min) return std::string(spec.min_exclusive ? "> " : ">= ") + format_bound(spec.min);
+  if (has_max) return std::string(spec.max_exclusive ? "< " : "<= ") + format_bound(spec.max);
+  return "any";
+}
+
+std::string reference_markdown() {
+  std::ostringstream out;
+  out << "<!-- Generated from scenes/src/schema.cpp by `shipsim validate --reference`; do not edit by hand. "
+         "-->\n";
+  reference_section(scene_schema(), "", out);
+  return out.str();
+}
+
+}  // namespace scenes
