@@ -195,6 +195,7 @@ CanalGeometry::CanalGeometry(const CanalConfig& config) : config_(config) {
       p = s.centre_m + rotate(p - s.centre_m, piece.turn_rad);
       heading += piece.turn_rad;
     }
+    s.end_m = p;
     station += s.length_m;
     segments_.push_back(s);
   }
@@ -253,8 +254,7 @@ CanalLocation CanalGeometry::locate(const Eigen::Vector2d& p, std::size_t& hint)
       c.interior = true;
       c.distance = std::abs(c.offset);
     } else {
-      const double s_end = c.s_local < 0.0 ? 0.0 : g.length_m;
-      c.distance = (p - axis_point_m(g.station_m + s_end)).norm();
+      c.distance = (p - (c.s_local < 0.0 ? g.start_m : g.end_m)).norm();
     }
     return c;
   };

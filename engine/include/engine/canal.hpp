@@ -190,6 +190,7 @@ class CanalGeometry {
     double radius_m;           // arc radius (m)
     double sign;               // arc: +1 starboard turn, -1 port turn
     Eigen::Vector2d centre_m;  // arc centre (m)
+    Eigen::Vector2d end_m;     // end point (m)
   };
   // Projection onto segment i, unclamped along the segment: returns station and offset.
   void project(std::size_t i, const Eigen::Vector2d& p, double& s_local, double& offset) const;
