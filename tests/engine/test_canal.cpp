@@ -444,4 +444,49 @@ TEST(CanalBodies, BoxStopsAtOuterBankOfArc) {
   world.removeRigidBody(&box);
 }
 
+// Bullet on a berm: a box dropped onto the submerged shelf (slope 1, berm 6 m deep and 20 m wide, so the
+// shelf spans offsets 94-114 m) rests on it at z = 6 - 1 m, touching the starboard bank, not the bed: the
+// berm's two convex pieces and the inward margin reproduce the section exactly.
+TEST(CanalBodies, BoxRestsOnBerm) {
+  engine::CanalConfig c = rectangular(400.0, 240.0, 20.0);
+  c.bank_slope = 1.0;
+  c.berm_depth_m = 6.0;
+  c.berm_width_m = 20.0;
+  const engine::CanalGeometry canal(c);
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher(&configuration);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+  world.setGravity(btVector3(0, 0, 9.81));
+  engine::CanalBodies bodies(canal);
+  bodies.add_to_world(world);
+  EXPECT_EQ(bodies.piece_count(engine::CanalPart::starboard_bank), 2);
+  btBoxShape shape(btVector3(1.0, 1.0, 1.0));
+  btVector3 inertia(0, 0, 0);
+  shape.calculateLocalInertia(100.0, inertia);
+  btTransform start;
+  start.setIdentity();
+  start.setOrigin(btVector3(200.0, 104.0, 3.0));
+  btDefaultMotionState motion(start);
+  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia));
+  box.setActivationState(DISABLE_DEACTIVATION);
+  world.addRigidBody(&box);
+  for (int k = 0; k < 600; ++k) world.stepSimulation(1.0 / 120.0, 1, 1.0 / 120.0);
+  const btVector3 g = box.getWorldTransform().getOrigin();
+  EXPECT_NEAR(g.z(), 5.0, 0.01);
+  EXPECT_NEAR(g.y(), 104.0, 0.05);  // it stays on the shelf; the impact of a 2 m drop slips it about 3 cm
+  bool on_bank = false, on_bed = false;
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    if (m->getNumContacts() == 0) continue;
+    const auto part = bodies.classify(m->getBody0() == &box ? m->getBody1() : m->getBody0());
+    on_bank = on_bank || part == engine::CanalPart::starboard_bank;
+    on_bed = on_bed || part == engine::CanalPart::bed;
+  }
+  EXPECT_TRUE(on_bank);
+  EXPECT_FALSE(on_bed);
+  world.removeRigidBody(&box);
+}
+
 }  // namespace
