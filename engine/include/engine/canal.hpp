@@ -165,9 +165,10 @@ class CanalGeometry {
   // The canal's meshes (earth frame), see CanalMeshes.
   CanalMeshes meshes(const CanalMeshOptions& options = {}) const;
 
-  // Cross-section outlines (lateral offset m, z m) of the solids, counter-clockwise in the (offset, z) plane,
-  // and their convex pieces (each a convex polygon; their union is the outline). Used by meshes() and the
-  // collision bodies.
+  // Cross-section outlines of the solids as points (lateral offset m, z m), ordered with positive signed area
+  // when offset is the first and z the second coordinate (counter-clockwise in that plane; seen along the
+  // canal, looking towards its end, that is clockwise on a z-down drawing), and their convex pieces (each a
+  // convex polygon, same order; their union is the outline). Used by meshes() and the collision bodies.
   struct Section {
     std::vector<Eigen::Vector2d> outline;
     std::vector<std::vector<Eigen::Vector2d>> convex_pieces;
