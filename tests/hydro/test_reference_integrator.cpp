@@ -71,6 +71,14 @@ TEST(ReferenceIntegrator, EveryStartReachesTheLimitLineWithin4To11L) {
     EXPECT_GE(r.stop_x_m / kL, 4.0) << "y0/B = " << y0;
     EXPECT_LE(r.stop_x_m / kL, 11.0) << "y0/B = " << y0;
     EXPECT_NEAR(std::abs(r.stop_y_m), 1.4 * kB, 0.05 * kB);  // the limit line b/2 - B = 1.4 B
+    // Which wall: from 0.2 B the ship sways across and back and ends at the near wall; from 0.4 ... 1.2 B at
+    // the far wall. (The paper says the 0.4 B run also swings back to the right half before it diverges; this
+    // model goes straight on to the far wall from 0.4 B: see the report.)
+    if (y0 < 0.3) {
+      EXPECT_GT(r.stop_y_m, 0.0);
+    } else {
+      EXPECT_LT(r.stop_y_m, 0.0) << "y0/B = " << y0;
+    }
   }
 }
 
@@ -136,7 +144,7 @@ TEST(ReferenceIntegrator, CounterRudderDriftsToTheCentreFromModerateOffsets) {
 TEST(ReferenceIntegrator, TrajectoriesInSpaceDoNotDependOnSpeed) {
   // Prime-system scaling: with dt U held fixed the discrete trajectories coincide (to rounding) at 4, 8, 12
   // kn.
-  for (const double y0 : {0.4, 1.0}) {
+  for (const double y0 : {0.4, 1.0, 1.2}) {
     const ReferenceRunResult r8 = run_from(y0, 8.0, SteeringMode::kFixed, 1.0);
     for (const double kn : {4.0, 12.0}) {
       const ReferenceRunResult r = run_from(y0, kn, SteeringMode::kFixed, 8.0 / kn);
@@ -159,6 +167,28 @@ TEST(ReferenceIntegrator, TrajectoriesInSpaceDoNotDependOnSpeed) {
     }
     EXPECT_NEAR(fine.stop_x_m, fine8.stop_x_m, 1.0);
   }
+}
+
+TEST(ReferenceIntegrator, PaperStepAtThreeSpeeds) {
+  // The paper's fixed dt = 1 s at 4, 8, 12 kn (dt U differs): the tracks still agree to 0.02 B at 2 L and 4 L
+  // from 0.2 ... 1.0 B. From 1.2 B the suction carries the ship to 1.39 B, a hair inside the 1.4 B limit
+  // line, so at 12 kn the coarser dimensionless step crosses the line there (at 2.2 L) while 4 and 8 kn go on
+  // to the far wall.
+  for (const double y0 : {0.2, 0.4, 0.6, 0.8, 1.0}) {
+    const ReferenceRunResult r8 = run_from(y0, 8.0);
+    for (const double kn : {4.0, 12.0}) {
+      const ReferenceRunResult r = run_from(y0, kn);
+      for (const double x_over_L : {2.0, 4.0}) {
+        EXPECT_NEAR(y_at_x(r.trajectory, x_over_L * kL), y_at_x(r8.trajectory, x_over_L * kL), 0.02 * kB)
+            << "y0/B = " << y0 << ", " << kn << " kn, x = " << x_over_L << " L";
+      }
+    }
+  }
+  const ReferenceRunResult near8 = run_from(1.2, 8.0);
+  double y_max = 0;
+  for (const auto& p : near8.trajectory) y_max = std::max(y_max, p.y_m);
+  EXPECT_NEAR(y_max / kB, 1.39, 0.01);
+  EXPECT_GT(run_from(1.2, 12.0).stop_y_m, 0.0);
 }
 
 TEST(ReferenceIntegrator, SchemesConverge) {
