@@ -1,1 +1,7 @@
 # Benchmarks (Google Benchmark); each prints a ratio against a floor measured in the same run.
+
+# Render: ms per 1280x720 frame against raw-OSMesa floors (empty frame, bare 50k-triangle pass).
+find_package(benchmark REQUIRED)
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE render PkgConfig::OSMESA benchmark::benchmark)
+shipsim_warnings(bench_render)

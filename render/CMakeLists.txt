@@ -1,6 +1,6 @@
 # The render library: OSMesa offscreen frames of a plain snapshot, PNG/MP4 output, HUD text, track plots.
 # Links libOSMesa (which exports the GL API itself), never libGL: with libGL every glGetString returns NULL.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)  # GLOBAL: bench_render uses it too
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 

@@ -668,7 +668,7 @@ Camera Renderer::Impl::camera(const FrameState& frame) const {
     }
     case CameraKind::kBridge: {
       Vector3d eye_B = c.bridge_eye_body_m;
-      if (std::isnan(eye_B.x())) eye_B.x() = -0.38 * L;
+      if (std::isnan(eye_B.x())) eye_B.x() = -0.35 * L;
       if (std::isnan(eye_B.y())) eye_B.y() = 0.0;
       if (std::isnan(eye_B.z())) eye_B.z() = hull_top_z_B_m - 3.0;
       const Matrix3d R = rotation_EB(frame.pose);
@@ -794,7 +794,9 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
     Matrix4d model = Matrix4d::Identity();
     model.block<3, 3>(0, 0) = rotation_EB(frame.pose);
     model.block<3, 1>(0, 3) = frame.pose.position_m - origin_m;
+    if (settings.cull_hull_back_faces) glEnable(GL_CULL_FACE);
     draw_mesh(hull, cam, model, 0, 0.25f);
+    glDisable(GL_CULL_FACE);
   }
   std::vector<Vertex> v;
   std::vector<GLuint> idx;
@@ -882,7 +884,9 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
     Matrix4d model = Matrix4d::Identity();
     model.block<3, 3>(0, 0) = rotation_EB(frame.pose);
     model.block<3, 1>(0, 3) = g - origin_m;
+    if (settings.cull_hull_back_faces) glEnable(GL_CULL_FACE);
     draw_mesh(hull, cam, model, 0, 0.25f);
+    glDisable(GL_CULL_FACE);
   }
   glDisable(GL_DEPTH_TEST);
 

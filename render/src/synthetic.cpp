@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace render {
 
 namespace {
@@ -74,7 +76,7 @@ Mesh synthetic_hull_mesh(double length_m, double breadth_m, double draft_m, doub
   const double deck_z = keel_z - depth_m;
   const double waterline_z = keel_z - draft_m;
   const Rgba bottom{0.62f, 0.13f, 0.10f, 1.0f}, topside{0.15f, 0.17f, 0.21f, 1.0f};
-  const Rgba deck_colour{0.36f, 0.40f, 0.36f, 1.0f}, house{0.92f, 0.92f, 0.90f, 1.0f};
+  const Rgba deck_colour{0.52f, 0.30f, 0.24f, 1.0f}, house{0.92f, 0.92f, 0.90f, 1.0f};
   Mesh m;
   m.name = "hull";
   auto half_breadth = [&](double X) {
@@ -142,6 +144,20 @@ Mesh synthetic_hull_mesh(double length_m, double breadth_m, double draft_m, doub
   const std::uint32_t faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   for (const auto& f : faces) m.triangles.push_back({h0 + f[0], h0 + f[1], h0 + f[2]});
+  // Wind every triangle outward (assets::TriangleMesh's convention): its normal points away from a reference
+  // inside the solid (the house's centre, or the hull's axis at mid-depth near that station).
+  const std::size_t house_first = m.triangles.size() - 12;
+  const Vector3d house_centre(0.5 * (hx0 + hx1), 0.0, 0.5 * (hz + deck_z));
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    auto& tri = m.triangles[t];
+    const Vector3d a = m.positions_m[tri[0]], b = m.positions_m[tri[1]], c = m.positions_m[tri[2]];
+    const Vector3d centroid = (a + b + c) / 3.0;
+    const Vector3d inside = t >= house_first
+                                ? house_centre
+                                : Vector3d(std::clamp(centroid.x(), -0.45 * length_m, 0.45 * length_m), 0.0,
+                                           0.5 * (deck_z + keel_z));
+    if ((b - a).cross(c - a).dot(centroid - inside) < 0.0) std::swap(tri[1], tri[2]);
+  }
   return m;
 }
 

@@ -44,7 +44,8 @@ struct CameraSettings {
   double chase_height_lengths = 0.35;                                  // chase: eye above the water, in L
   double bank_station_x_m = std::numeric_limits<double>::quiet_NaN();  // bank: earth x; NaN: middle of track
   double bank_height_m = std::numeric_limits<double>::quiet_NaN();     // bank: eye above water; NaN: 0.12 L
-  // bridge: eye in the body frame, metres; NaN components: x = -0.38 L, y = 0, z = 3 m above the mesh top.
+  // bridge: eye in the body frame, metres; NaN components: x = -0.35 L (just before the synthetic bridge
+  // house), y = 0, z = 3 m above the mesh top.
   Eigen::Vector3d bridge_eye_body_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double field_of_view_deg = 40.0;  // perspective cameras: vertical field of view, degrees (bridge x1.5)
 };
@@ -57,10 +58,13 @@ struct RenderSettings {
   bool draw_hud = true;
   bool draw_hull = true;
   bool draw_water = true;
-  bool draw_lines = true;    // centreline, limit lines, track
-  bool draw_markers = true;  // event markers
-  bool draw_forces = true;   // force arrows
-  int msaa_samples = 4;      // multisample anti-aliasing (0: off); deterministic either way
+  bool draw_lines = true;            // centreline, limit lines, track
+  bool draw_markers = true;          // event markers
+  bool draw_forces = true;           // force arrows
+  bool cull_hull_back_faces = true;  // the hull is closed and wound outward (halves its raster work)
+  // Multisample anti-aliasing samples (0: off). 4 looks better but costs about 2.4x per frame on llvmpipe
+  // (bench_render); deterministic either way.
+  int msaa_samples = 0;
   // Force arrows: metres of arrow per newton; 0: per frame, the largest arrow is 0.4 L long.
   double force_arrow_m_per_N = 0.0;
   // HUD font (TrueType). Debian package fonts-dejavu-core.

@@ -28,7 +28,8 @@ struct Rgba {
 
 // An indexed triangle mesh. Positions in metres in the frame its owner states (StaticGeometry: earth frame;
 // Hull: body frame). Triangles wind so that (b - a) x (c - a) is the OUTWARD normal (assets::TriangleMesh's
-// convention); the renderer does not cull back faces, so a wrong winding only darkens the shading.
+// convention). Static meshes are drawn two-sided; the hull's back faces are culled
+// (RenderSettings::cull_hull_back_faces), so a hull wound inward shows its inside: turn culling off for it.
 struct Mesh {
   std::string name;                          // e.g. "port bank", "starboard bank", "bed", "hull"
   std::vector<Eigen::Vector3d> positions_m;  // metres, owner's frame

@@ -1,0 +1,228 @@
+// bench_render: milliseconds per 1280x720 frame of the demo-like scene, beside two floors measured in the
+// same run with raw OSMesa calls (no render library code):
+//   floor/empty:  clear + glFinish + copy of the colour buffer out (the least any frame costs);
+//   floor/hull50k: the same plus one pass over a 50k-triangle hull with a trivial lit shader.
+// Target (render issue): the demo frame within 1.5 x (floor/empty + floor/hull50k). The ratio is printed at
+// the end.
+#include <benchmark/benchmark.h>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "render/renderer.hpp"
+#include "render/synthetic.hpp"
+
+namespace {
+
+constexpr int kW = 1280, kH = 720;
+constexpr int kHullTriangles = 50000;
+
+// Mean milliseconds per iteration of each benchmark, for the closing ratio.
+std::map<std::string, double>& results() {
+  static std::map<std::string, double> r;
+  return r;
+}
+
+void record(benchmark::State& state, const std::string& name, double total_ms) {
+  const double ms = total_ms / static_cast<double>(state.iterations());
+  state.counters["ms_per_frame"] = ms;
+  results()[name] = ms;
+}
+
+// A raw OSMesa core context with a colour buffer, as the renderer creates one.
+struct RawContext {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer = std::vector<unsigned char>(static_cast<std::size_t>(kW) * kH * 4);
+  std::vector<unsigned char> out = std::vector<unsigned char>(static_cast<std::size_t>(kW) * kH * 3);
+  RawContext() {
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    context = OSMesaCreateContextAttribs(attributes, nullptr);
+    OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kW, kH);
+  }
+  ~RawContext() { OSMesaDestroyContext(context); }
+  // What every frame must do at the end: finish and copy the rows out (flipped, RGB).
+  void read_back() {
+    glFinish();
+    for (int y = 0; y < kH; ++y) {
+      const unsigned char* src = &buffer[static_cast<std::size_t>(kH - 1 - y) * kW * 4];
+      unsigned char* dst = &out[static_cast<std::size_t>(y) * kW * 3];
+      for (int x = 0; x < kW; ++x) {
+        dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+};
+
+void BM_FloorEmptyFrame(benchmark::State& state) {
+  RawContext gl;
+  double total_ms = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.read_back();
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  record(state, "floor/empty", total_ms);
+}
+
+GLuint compile(GLenum type, const char* src) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  return s;
+}
+
+// One pass over the 50k-triangle synthetic hull, seen by a chase-like camera (about the demo's screen
+// coverage).
+void BM_FloorHull50k(benchmark::State& state) {
+  RawContext gl;
+  const render::Mesh hull = render::synthetic_hull_mesh(300.0, 50.0, 19.0, 27.0, kHullTriangles);
+  std::vector<float> vertices;
+  for (const auto& t : hull.triangles) {
+    const Eigen::Vector3d n = (hull.positions_m[t[1]] - hull.positions_m[t[0]])
+                                  .cross(hull.positions_m[t[2]] - hull.positions_m[t[0]])
+                                  .normalized();
+    for (auto i : t) {
+      for (int c = 0; c < 3; ++c) vertices.push_back(static_cast<float>(hull.positions_m[i][c]));
+      for (int c = 0; c < 3; ++c) vertices.push_back(static_cast<float>(n[c]));
+    }
+  }
+  const char* vs =
+      "#version 330 core\nlayout(location=0) in vec3 p; layout(location=1) in vec3 n; uniform mat4 m;"
+      "out float l; void main(){ l = abs(dot(n, normalize(vec3(0.3,0.4,-0.8)))); gl_Position = m*vec4(p,1);}";
+  const char* fs = "#version 330 core\nin float l; out vec4 c; void main(){ c = vec4(vec3(0.2+0.8*l), 1); }";
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, vs));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, fs));
+  glLinkProgram(program);
+  GLuint vao = 0, vbo = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  // Chase-like view: 330 m behind and 105 m above G, looking 75 m ahead (earth z down; up = -z).
+  const Eigen::Vector3d eye(-330.0, 0.0, -105.0), target(75.0, 0.0, 0.0), up(0, 0, -1);
+  const Eigen::Vector3d f = (target - eye).normalized(), s = f.cross(up).normalized(), u = s.cross(f);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.row(0) << s.transpose(), -s.dot(eye);
+  view.row(1) << u.transpose(), -u.dot(eye);
+  view.row(2) << -f.transpose(), f.dot(eye);
+  const double fy = 1.0 / std::tan(0.5 * 40.0 * 3.14159265358979 / 180.0), n = 3.0, far = 9000.0;
+  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+  proj(0, 0) = fy * kH / kW, proj(1, 1) = fy, proj(2, 2) = (far + n) / (n - far),
+          proj(2, 3) = 2 * far * n / (n - far), proj(3, 2) = -1;
+  const Eigen::Matrix4f mvp = (proj * view).cast<float>();
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "m"), 1, GL_FALSE, mvp.data());
+  glEnable(GL_DEPTH_TEST);
+  glViewport(0, 0, kW, kH);
+  double total_ms = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 6));
+    gl.read_back();
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  record(state, "floor/hull50k", total_ms);
+}
+
+// The demo frame: canal, 50k-triangle hull, water, lines, track, markers, arrows with labels, HUD.
+void BM_DemoFrame(benchmark::State& state, render::CameraKind camera, int msaa) {
+  render::RenderSettings settings;
+  settings.width_px = kW;
+  settings.height_px = kH;
+  settings.camera.kind = camera;
+  settings.msaa_samples = msaa;
+  render::Renderer renderer(settings);
+  const render::RunHistory run = render::synthetic_run(kHullTriangles);
+  renderer.set_run(run);
+  const auto states = render::synthetic_states(run, 121, 1.0);
+  renderer.render(states[100]);  // llvmpipe compiles shaders on first use
+  std::size_t k = 90;
+  double total_ms = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    render::Image image = renderer.render(states[k]);
+    benchmark::DoNotOptimize(image.rgb.data());
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    k = k == 110 ? 90 : k + 1;
+  }
+  record(state, "demo/" + std::string(render::camera_name(camera)) + "/msaa" + std::to_string(msaa),
+         total_ms);
+}
+
+BENCHMARK(BM_FloorEmptyFrame)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_FloorHull50k)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, chase_msaa0, render::CameraKind::kChase, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, chase_msaa4, render::CameraKind::kChase, 4)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, top_msaa0, render::CameraKind::kTopDown, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, bank_msaa0, render::CameraKind::kBankSide, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, bridge_msaa0, render::CameraKind::kBridge, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_DemoFrame, section_msaa0, render::CameraKind::kCrossSection, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  // The ratio against the floors measured in this same run.
+  const auto& r = results();
+  if (r.count("floor/empty") && r.count("floor/hull50k")) {
+    const double floor = r.at("floor/empty") + r.at("floor/hull50k");
+    std::printf(
+        "\nfloors: empty %.2f ms, bare 50k-triangle pass %.2f ms; floor + pass = %.2f ms (target: demo <= "
+        "%.2f ms)\n",
+        r.at("floor/empty"), r.at("floor/hull50k"), floor, 1.5 * floor);
+    for (const auto& [name, ms] : r) {
+      if (name.rfind("demo/", 0) == 0)
+        std::printf("%-22s %8.2f ms  ratio %.2f\n", name.c_str(), ms, ms / floor);
+    }
+  }
+  return 0;
+}
