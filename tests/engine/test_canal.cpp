@@ -175,6 +175,16 @@ TEST(CanalSection, TrapezoidAndBerm) {
   EXPECT_DOUBLE_EQ(berm.half_width_at_depth_m(6.0), 108.0);  // on the shelf itself: the wider width
   EXPECT_DOUBLE_EQ(berm.half_width_at_depth_m(6.01), 120.0 - 12.02 - 10.0);
   EXPECT_DOUBLE_EQ(berm.bed_half_width_m(), 80.0);
+  // The local query at a point 30 m to port, keel at 8 m: waterline half-widths b/2, at the keel 120 - 16
+  // - 10.
+  std::size_t hint = 0;
+  const engine::CanalLocal local = berm.local({400.0, -30.0}, 8.0, hint);
+  EXPECT_NEAR(local.location.offset_m, -30.0, 1e-12);
+  EXPECT_DOUBLE_EQ(local.depth_m, 15.0);
+  EXPECT_DOUBLE_EQ(local.port_half_width_waterline_m, 120.0);
+  EXPECT_DOUBLE_EQ(local.starboard_half_width_waterline_m, 120.0);
+  EXPECT_DOUBLE_EQ(local.port_half_width_at_depth_m, 94.0);
+  EXPECT_DOUBLE_EQ(local.starboard_half_width_at_depth_m, 94.0);
   // Signed distance to the starboard bank: a point 3 m above the shelf and 4 m inside its edge is 3 m from
   // it; a point just inside the bank below the shelf is negative.
   EXPECT_NEAR(berm.starboard_bank_distance_m(108.0 - 10.0 + 4.0, 3.0), 3.0, 1e-12);
