@@ -112,6 +112,17 @@ WallCoefficients matsumura_wall_coefficients(double y_over_B, double beta_rad) {
   return out;
 }
 
+WallCoefficients matsumura_wall_increment(double y_over_B, double beta_rad) {
+  WallCoefficients out;
+  const double side = y_over_B < 0 ? -1.0 : 1.0;
+  const double beta_deg = clamp_beta_deg(side * rad_to_deg(beta_rad), out.flags);
+  const Pair at_y = near_side(std::abs(y_over_B), beta_deg, out.flags);
+  const Pair at_axis = interpolate(0.0, beta_deg);
+  out.C_L = side * (at_y.C_L - at_axis.C_L);
+  out.C_N = side * (at_y.C_N - at_axis.C_N);
+  return out;
+}
+
 double width_factor(double width_over_beam, bool* outside_table) {
   const bool outside = !(width_over_beam >= kWidths.front() && width_over_beam <= kWidths.back());
   if (outside_table) *outside_table = outside;
@@ -152,21 +163,11 @@ WallEffect::WallEffect(const WallEffectSettings& settings) : settings_(settings)
 }
 
 WallCoefficients WallEffect::coefficients(double y_over_B, double heading_rel_rad) const noexcept {
-  WallCoefficients out;
-  const double side = y_over_B < 0 ? -1.0 : 1.0;
-  const double y = std::abs(y_over_B);
-  Pair c{};
-  if (settings_.mode == WallForceMode::kBeta0Row) {
-    c = near_side(y, 0.0, out.flags);
-  } else {
-    // Wall increment C(y, beta) - C(0, beta), on the table's side of the mirror.
-    const double beta_deg = clamp_beta_deg(side * rad_to_deg(heading_rel_rad), out.flags);
-    const Pair at_y = near_side(y, beta_deg, out.flags);
-    const Pair at_axis = interpolate(0.0, beta_deg);
-    c = {at_y.C_L - at_axis.C_L, at_y.C_N - at_axis.C_N};
-  }
-  out.C_L = side * c.C_L * factor_;
-  out.C_N = side * c.C_N * factor_;
+  WallCoefficients out = settings_.mode == WallForceMode::kBeta0Row
+                             ? matsumura_wall_coefficients(y_over_B, 0.0)
+                             : matsumura_wall_increment(y_over_B, heading_rel_rad);
+  out.C_L *= factor_;
+  out.C_N *= factor_;
   out.flags |= setup_flags_;
   return out;
 }

@@ -222,6 +222,15 @@ TEST(WallEffect, WallIncrementMode) {
   EXPECT_NEAR(wall.coefficients(1.0, deg_to_rad(4.0)).C_N, 0.0102 - 0.0109, kNodeTolerance);
   // Mirror: -1.0 B with the bow 4 deg to port (toward the port wall) is the mirror image.
   EXPECT_NEAR(wall.coefficients(-1.0, deg_to_rad(-4.0)).C_L, -0.025, kNodeTolerance);
+  // The free function gives the same increment, continuous through the axis from both sides.
+  for (const double beta_deg : {-5.0, 2.0, 6.0}) {
+    const double b = deg_to_rad(beta_deg);
+    EXPECT_DOUBLE_EQ(matsumura_wall_increment(0.7, b).C_L, wall.coefficients(0.7, b).C_L);
+    EXPECT_NEAR(matsumura_wall_increment(1e-9, b).C_L, 0.0, 1e-9);
+    EXPECT_NEAR(matsumura_wall_increment(-1e-9, b).C_L, 0.0, 1e-9);
+    EXPECT_NEAR(matsumura_wall_increment(-1e-9, b).C_N, 0.0, 1e-9);
+    EXPECT_DOUBLE_EQ(matsumura_wall_increment(-0.7, -b).C_N, -matsumura_wall_increment(0.7, b).C_N);
+  }
 }
 
 TEST(WallEffect, WidthAndDepthFactorsScaleTheForces) {

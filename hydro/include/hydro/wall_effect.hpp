@@ -73,6 +73,12 @@ double wall_table_C_N(int beta_index, int offset_index);
 // above. y_over_B signed (our frame: starboard +), beta_rad signed (bow to starboard +). No factors applied.
 WallCoefficients matsumura_wall_coefficients(double y_over_B, double beta_rad);
 
+// The wall increment C(y, beta) - C(0, beta) taken on the table's side of the mirror, i.e. for y < 0
+// -[C(-y, -beta) - C(0, -beta)]: zero at y = 0 from both sides, antisymmetric under (y, beta) -> (-y, -beta).
+// (Subtracting matsumura_wall_coefficients(0, beta) for y < 0 instead leaves a small step at the axis,
+// because the measured C(0, beta) rows are only nearly antisymmetric.) No factors applied.
+WallCoefficients matsumura_wall_increment(double y_over_B, double beta_rad);
+
 // Schoenherr width factor a_n / a_4.8 (table 4-1): exactly the printed ratio column at the listed widths
 // b/B = 2, 3, 4, 4.8, 5, 6, 7, 8 (it differs from the printed a_n / a_4.8 by up to 0.13 %, a rounding in the
 // paper); between them interpolated linearly in log(ratio) (the ratio falls by two orders of magnitude over
