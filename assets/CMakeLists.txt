@@ -1,5 +1,5 @@
 # The assets library: hull meshes (generated, imported, exported), mesh checks and hydrostatics.
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET GLOBAL assimp)  # GLOBAL: bench_mesh uses it too
 add_library(assets
   src/mesh_checks.cpp
   src/hydrostatics.cpp

@@ -5,3 +5,8 @@ find_package(benchmark REQUIRED)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE render PkgConfig::OSMESA benchmark::benchmark)
 shipsim_warnings(bench_render)
+
+# Mesh: import time of a 500k-triangle OBJ against reading its bytes and assimp's bare parse.
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE assets PkgConfig::ASSIMP benchmark::benchmark)
+shipsim_warnings(bench_mesh)

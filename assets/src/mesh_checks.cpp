@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -47,12 +48,30 @@ TriangleMesh weld_vertices(const TriangleMesh& mesh, double tolerance_m) {
   TriangleMesh out;
   std::vector<std::uint32_t> remap(mesh.vertices_m.size());
   if (tolerance_m <= 0) {
-    // Exact positions: a map on the coordinates.
-    std::map<std::tuple<double, double, double>, std::uint32_t> index;
+    // Exact positions: a hash map on the coordinates' bit patterns (+0 and -0 made equal first).
+    struct Key {
+      std::array<std::uint64_t, 3> bits;
+      bool operator==(const Key& o) const { return bits == o.bits; }
+    };
+    struct KeyHash {
+      std::size_t operator()(const Key& k) const {
+        std::uint64_t h = 0x9E3779B97F4A7C15ull;
+        for (const auto b : k.bits) h = (h ^ b) * 0x100000001B3ull + (h >> 29);
+        return static_cast<std::size_t>(h);
+      }
+    };
+    const auto bits_of = [](double x) {
+      const double y = x + 0.0;  // -0 -> +0
+      std::uint64_t b = 0;
+      std::memcpy(&b, &y, sizeof b);
+      return b;
+    };
+    std::unordered_map<Key, std::uint32_t, KeyHash> index;
+    index.reserve(mesh.vertices_m.size());
     for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
       const auto& v = mesh.vertices_m[i];
-      auto [it, inserted] =
-          index.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(out.vertices_m.size()));
+      auto [it, inserted] = index.try_emplace(Key{{bits_of(v.x()), bits_of(v.y()), bits_of(v.z())}},
+                                              static_cast<std::uint32_t>(out.vertices_m.size()));
       if (inserted) out.vertices_m.push_back(v);
       remap[i] = it->second;
     }

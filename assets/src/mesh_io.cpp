@@ -40,9 +40,10 @@ std::string fmt(double value, int precision = 4) {
 // The whole file as bytes (only used for the cheap header scans).
 std::string read_all(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  std::error_code ec;
+  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(path, ec)), '\0');
+  if (ec || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return {};
+  return bytes;
 }
 
 std::uint32_t read_u32(const char* bytes) {
@@ -181,7 +182,9 @@ long long declared_triangle_count(const std::filesystem::path& path) {
     long long triangles = 0;
     std::size_t at = 0;
     while (at < text.size()) {
-      const std::size_t end = std::min(text.find('\n', at), text.size());
+      const void* newline = std::memchr(text.data() + at, '\n', text.size() - at);
+      const std::size_t end =
+          newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - text.data()) : text.size();
       if (end - at > 2 && text[at] == 'f' && (text[at + 1] == ' ' || text[at + 1] == '\t')) {
         long long corners = 0;
         bool in_word = false;
