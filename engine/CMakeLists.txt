@@ -1,1 +1,16 @@
-# The engine library: filled in by its issue.
+# The engine library: the Bullet world, canal, ship bodies, controllers, events, recorder.
+# Double-precision Bullet (PkgConfig::BULLET defines BT_USE_DOUBLE_PRECISION); Bullet stays out of the public
+# headers except canal_bodies.hpp (forward declarations only).
+add_library(engine STATIC
+  src/ship_model.cpp
+  src/simulation.cpp
+  src/canal.cpp
+  src/canal_bodies.cpp
+  src/rudder.cpp
+  src/controllers.cpp
+  src/hull_shape.cpp
+)
+target_include_directories(engine PUBLIC include)
+target_link_libraries(engine PUBLIC hydro assets Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+target_link_libraries(engine PRIVATE HACD-float64)  # Bullet's HACD (libbullet-extras), hull_shape.cpp
+shipsim_warnings(engine)

@@ -1,0 +1,128 @@
+#pragma once
+// What a run produces: the recorded time series (plain structs of doubles, decimated to the output
+// interval), the events (collision, grounding, limit line), and the run summary.
+//
+// "Body frame" in the force records means the manoeuvring axes: origin at G, x forward and y starboard in the
+// horizontal plane (rotated by the heading only), z down. Sway-yaw forces, their roll moments and the
+// hydrostatic forces are all expressed there; for the small roll and pitch angles of a ship afloat it differs
+// from the ship-fixed axes by at most a few percent of the vertical components.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hydro/wall_effect.hpp"
+
+namespace engine {
+
+// A force and a moment about G, body frame (N, N m).
+struct Wrench {
+  double fx_N = 0, fy_N = 0, fz_N = 0;
+  double mx_N_m = 0, my_N_m = 0,
+         mz_N_m = 0;  // roll (+ starboard down), pitch (+ bow up), yaw (+ to starboard)
+};
+
+// One recorded instant.
+struct Sample {
+  double time_s = 0;
+  // Earth position of G (m) and its place in the canal.
+  double x_m = 0, y_m = 0, z_m = 0;
+  double station_m = 0;      // along the canal axis (m)
+  double offset_m = 0;       // from the axis (m, starboard +)
+  double offset_over_B = 0;  // offset / B (-)
+  // Attitude (rad): roll + starboard down, pitch + bow up, heading + to starboard (earth), and heading
+  // relative to the local canal axis.
+  double roll_rad = 0, pitch_rad = 0, heading_rad = 0, heading_rel_axis_rad = 0;
+  // Velocities: u, v (horizontal body axes, m/s), w (vertical, + down, m/s); p, q (rad/s about the horizontal
+  // body axes), r (rad/s about the vertical).
+  double u_m_s = 0, v_m_s = 0, w_m_s = 0;
+  double p_rad_s = 0, q_rad_s = 0, r_rad_s = 0;
+  double rudder_rad = 0;          // actual rudder angle (rad)
+  double rudder_command_rad = 0;  // the controller's command (rad)
+  // Forces by origin, body frame (see the file comment).
+  Wrench hull;            // hull hydrodynamic force (sway-yaw model minus the rudder part), at half draft
+  Wrench rudder;          // rudder side force at the rudder's centre
+  Wrench wall;            // bank (side-wall) effect, at half draft
+  Wrench hydrostatic;     // heave and pitch restoring + damping about the static floating position
+  Wrench roll_restoring;  // -M g GM sin(phi) plus roll damping
+  Wrench squat;           // the shift of the heave/pitch equilibrium by squat, as a force (rho g A_w s, ...)
+  // Clearances (m).
+  double squat_sinkage_m = 0;   // predicted midship sinkage (m, + down)
+  double squat_trim_rad = 0;    // predicted squat trim (rad, + bow up)
+  double ukc_m = 0;             // under-keel clearance of the actual pose: bed depth - deepest keel point (m)
+  double ukc_predicted_m = 0;   // h - d - max(bow, stern) squat (m): the squat formula's prediction
+  double port_clearance_m = 0;  // hull to port bank (m)
+  double starboard_clearance_m = 0;  // hull to starboard bank (m)
+};
+
+enum class EventKind { kCollision, kGrounding, kLimitLine };
+const char* to_string(EventKind kind);
+
+enum class ContactSurface { kNone, kPortBank, kStarboardBank, kBed };
+const char* to_string(ContactSurface surface);
+
+// One event: a contact episode with a bank or the bed (from Bullet's contact manifolds, points with distance
+// <= 0), or the first crossing of the limit line |y| > b/2 - B.
+struct Event {
+  EventKind kind = EventKind::kCollision;
+  ContactSurface surface = ContactSurface::kNone;  // kNone for a limit-line event
+  double time_s = 0;                               // first contact / crossing (s)
+  double station_m = 0;                            // of G at that time (m)
+  double offset_m = 0;                             // of G (m)
+  // First contact point on the hull, body frame (m): x > 0 forward of G (bow half), y > 0 starboard.
+  double point_x_m = 0, point_y_m = 0, point_z_m = 0;
+  bool bow = false;              // point_x_m > 0
+  bool starboard = false;        // point_y_m > 0
+  double normal_speed_m_s = 0;   // closing speed along the contact normal at first contact (m/s, >= 0)
+  double max_penetration_m = 0;  // over the episode (m, >= 0)
+  double impulse_N_s = 0;        // total normal impulse over the episode (N s)
+  double peak_impulse_N_s = 0;   // largest single-substep impulse (N s)
+  double end_time_s = 0;         // last substep in contact (s)
+};
+
+// Why a run stopped.
+enum class StopReason {
+  kDuration,      // run.duration_s reached
+  kLimitLine,     // |y| > b/2 - B
+  kYawRateLimit,  // |r| > stop.max_yaw_rate_rad_s
+  kMaxDistance,   // stop.max_distance_m travelled along the canal
+  kCollision,     // stop.on_collision and a bank contact began
+  kGrounding,     // stop.on_grounding and a bed contact began
+  kCanalEnd,      // the station passed the canal's end
+  kNonFinite,     // the state became NaN or infinite (a fault: see RunSummary::status_message)
+};
+const char* to_string(StopReason reason);
+
+struct RunSummary {
+  bool stopped = false;
+  StopReason stop_reason = StopReason::kDuration;
+  double stop_time_s = 0, stop_station_m = 0, stop_offset_m = 0;
+  std::size_t steps = 0;  // Simulation::step calls done
+  // Matsumura's maximum sway: max |y - y0| from the initial track, and where it occurs (x0 measured from the
+  // start station).
+  double max_sway_m = 0;
+  double max_sway_station_m = 0;
+  double x0_over_L = 0;
+  double sway_band_m = 0;  // max y - min y over the run (m)
+  // Steering frequency (section 4-2): fraction (0..1) of the time up to x0 with the rudder applied.
+  double steering_fraction = 0;
+  // Running minima (m) and where they occur.
+  double min_ukc_m = 0, min_ukc_time_s = 0, min_ukc_station_m = 0;
+  double min_port_clearance_m = 0, min_port_clearance_time_s = 0;
+  double min_starboard_clearance_m = 0, min_starboard_clearance_time_s = 0;
+  std::optional<std::size_t> first_event;  // index into RunResult::events
+  hydro::WallRangeFlags wall_flags;        // wall-table ranges left during the run
+  bool squat_outside_validity = false;     // the squat formula left its stated range
+  std::string squat_validity_note;         // the first such note
+  std::string status_message;              // empty unless kNonFinite
+};
+
+struct RunResult {
+  std::vector<Sample> samples;
+  std::vector<Event> events;
+  RunSummary summary;
+};
+
+}  // namespace engine

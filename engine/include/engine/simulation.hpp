@@ -1,0 +1,78 @@
+#pragma once
+// One ship in one canal: a double-precision Bullet dynamics world (frame of MODELS.md section 1: z down,
+// gravity +z) with the canal's static banks and bed and the ship's rigid body, stepped at a fixed time step
+// with explicit substeps. The hydro forces are computed in Bullet's internal pre-tick callback, so every
+// substep sees forces from its own state.
+//
+// Force injection. Bullet's body has a scalar mass M and a diagonal inertia; the models (Matsumura's sway-yaw
+// equations with added mass, Nomoto, roll with kappa incl. added inertia, heave and pitch with added mass) do
+// not. So each substep computes the MODEL's accelerations (u', v', r', w', p', q') from the state, then
+// applies the force F = M a and the torque tau = I alpha that make the Bullet body produce exactly those
+// accelerations (gyroscopic terms are switched off in Bullet, so the angular acceleration is exactly I^-1
+// tau). Gravity and buoyancy are part of the heave model: forces (gravity included) are cleared and
+// re-applied in the callback. Bullet's own damping and sleeping are switched off. Contacts with banks and bed
+// are Bullet's.
+//
+// Determinism: fixed steps, no wall clock, no randomness: the same ScenarioConfig on the same build gives
+// bit-identical results.
+
+#include <memory>
+
+#include "engine/config.hpp"
+#include "engine/recorder.hpp"
+#include "engine/ship_model.hpp"
+
+namespace engine {
+
+// The ship's instantaneous state (a read-only snapshot for callers, renderers, tests).
+struct ShipState {
+  double time_s = 0;
+  double x_m = 0, y_m = 0, z_m = 0;                     // earth position of G (m)
+  double roll_rad = 0, pitch_rad = 0, heading_rad = 0;  // ZYX Euler angles (rad)
+  // Orientation quaternion (w, x, y, z), body to earth.
+  double qw = 1, qx = 0, qy = 0, qz = 0;
+  double u_m_s = 0, v_m_s = 0, w_m_s = 0;        // horizontal body axes (m/s); w vertical, + down
+  double p_rad_s = 0, q_rad_s = 0, r_rad_s = 0;  // about the horizontal body axes / vertical (rad/s)
+  double station_m = 0, offset_m = 0, heading_rel_axis_rad = 0;
+  double rudder_rad = 0;
+};
+
+// Status of one step.
+enum class StepStatus {
+  kRunning,  // the run goes on
+  kStopped,  // a stop condition fired (or had fired before); see summary().stop_reason
+};
+
+class Simulation {
+ public:
+  // Builds the model, the canal, the world and the bodies. Throws ConfigError for an invalid config.
+  explicit Simulation(const ScenarioConfig& config);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Advances one time step (run.time_step_s = run.substeps Bullet substeps), evaluates stop conditions and
+  // records. Does nothing once stopped.
+  StepStatus step();
+  // Steps until a stop condition fires (duration_s at the latest) and returns the whole result.
+  const RunResult& run();
+
+  bool stopped() const;
+  double time_s() const;
+  const ShipState& state() const;
+  // Everything recorded so far (the summary is finalised when the run stops, and kept current otherwise).
+  const RunResult& result() const;
+  const ShipModel& model() const;
+  const CanalGeometry& canal() const;
+  const ScenarioConfig& config() const;
+
+  // Benchmark floor: advances the same Bullet world one time step (same substeps) with no hydro, canal query,
+  // control or recording; the ship coasts weightless. Leaves the simulation unusable for a physical run.
+  void step_bare_bullet();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace engine

@@ -1,0 +1,244 @@
+#include "engine/ship_model.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "hydro/kappa.hpp"
+#include "hydro/nomoto.hpp"
+
+namespace engine {
+namespace {
+
+// Throws ConfigError "<field> = <value>: <expected>".
+[[noreturn]] void fail(const std::string& field, double value, const std::string& expected) {
+  std::ostringstream message;
+  message << field << " = " << value << ": " << expected;
+  throw ConfigError(message.str());
+}
+
+void require_positive(const std::string& field, double value) {
+  if (!(std::isfinite(value) && value > 0)) fail(field, value, "expected a finite value > 0");
+}
+
+void require_non_negative(const std::string& field, double value) {
+  if (!(std::isfinite(value) && value >= 0)) fail(field, value, "expected a finite value >= 0");
+}
+
+void require_coefficient(const std::string& field, double value) {
+  if (!(std::isfinite(value) && value > 0 && value <= 1)) fail(field, value, "expected a value in (0, 1]");
+}
+
+// Validates the particulars and returns the roll gyradius kappa (m) the config asks for.
+double roll_gyradius(const ShipConfig& ship) {
+  switch (ship.roll.gyradius_source) {
+    case RollGyradiusSource::kGiven:
+      require_positive("ship.roll.gyradius_m", ship.roll.gyradius_m);
+      return ship.roll.gyradius_m;
+    case RollGyradiusSource::kImo:
+      return hydro::kappa_over_B_imo(ship.L_m, ship.B_m, ship.d_m) * ship.B_m;
+    case RollGyradiusSource::kNasuPassenger:
+      return hydro::kappa_over_B_nasu_passenger(ship.L_m, ship.B_m, ship.d_m) * ship.B_m;
+  }
+  return 0;
+}
+
+const ShipConfig& validated(const ShipConfig& ship, const EnvironmentConfig& environment, double speed_m_s) {
+  require_positive("ship.L_m", ship.L_m);
+  require_positive("ship.B_m", ship.B_m);
+  require_positive("ship.d_m", ship.d_m);
+  require_positive("ship.D_m", ship.D_m);
+  if (ship.D_m < ship.d_m) fail("ship.D_m", ship.D_m, "expected the depth to be >= the draft d_m");
+  require_coefficient("ship.Cb", ship.Cb);
+  require_coefficient("ship.Cw", ship.Cw);
+  require_coefficient("ship.Cm", ship.Cm);
+  if (ship.Cw < ship.Cb) fail("ship.Cw", ship.Cw, "expected Cw >= Cb");
+  require_positive("ship.GM_m", ship.GM_m);
+  require_positive("ship.KG_m", ship.KG_m);
+  if (ship.KG_m >= ship.D_m) fail("ship.KG_m", ship.KG_m, "expected KG below the deck (< D_m)");
+  require_positive("ship.yaw_gyradius_over_L", ship.yaw_gyradius_over_L);
+  require_positive("ship.pitch_gyradius_over_L", ship.pitch_gyradius_over_L);
+  require_non_negative("ship.roll.damping_ratio", ship.roll.damping_ratio);
+  require_non_negative("ship.roll.quadratic_damping_N_m_s2", ship.roll.quadratic_damping_N_m_s2);
+  require_non_negative("ship.roll.hull_force_height_above_keel_over_d",
+                       ship.roll.hull_force_height_above_keel_over_d);
+  require_non_negative("ship.vertical.heave_added_mass_ratio", ship.vertical.heave_added_mass_ratio);
+  require_non_negative("ship.vertical.heave_damping_ratio", ship.vertical.heave_damping_ratio);
+  require_non_negative("ship.vertical.pitch_added_inertia_ratio", ship.vertical.pitch_added_inertia_ratio);
+  require_non_negative("ship.vertical.pitch_damping_ratio", ship.vertical.pitch_damping_ratio);
+  require_non_negative("ship.friction", ship.friction);
+  require_non_negative("ship.restitution", ship.restitution);
+  require_positive("environment.water_density_kg_m3", environment.water_density_kg_m3);
+  require_positive("environment.gravity_m_s2", environment.gravity_m_s2);
+  require_positive("initial.speed_m_s", speed_m_s);
+  if (ship.rudder.area_m2 < 0)
+    fail("ship.rudder.area_m2", ship.rudder.area_m2, "expected >= 0 (0 = L d / 60)");
+  if (auto message = validate(ship.rudder_actuator)) throw ConfigError("ship.rudder_actuator: " + *message);
+  return ship;
+}
+
+}  // namespace
+
+ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environment, double speed_m_s)
+    : config_(validated(ship, environment, speed_m_s)),
+      environment_(environment),
+      speed_m_s_(speed_m_s),
+      roll_([&] {
+        hydro::RollParameters parameters;
+        parameters.mass_kg = environment.water_density_kg_m3 * ship.Cb * ship.L_m * ship.B_m * ship.d_m;
+        parameters.gm_m = ship.GM_m;
+        parameters.kappa_m = roll_gyradius(ship);
+        parameters.damping_ratio = ship.roll.damping_ratio;
+        parameters.quadratic_damping_N_m_s2 = ship.roll.quadratic_damping_N_m_s2;
+        return hydro::RollModel(parameters);
+      }()) {
+  const ShipConfig& c = config_;
+  const double rho = environment_.water_density_kg_m3;
+  const double g = environment_.gravity_m_s2;
+  const double L = c.L_m, B = c.B_m, d = c.d_m, U = speed_m_s_;
+
+  // Mass from displacement.
+  displacement_m3_ = c.Cb * L * B * d;
+  mass_kg_ = rho * displacement_m3_;
+  roll_gyradius_m_ = roll_.parameters().kappa_m;
+
+  // Rudder geometry: defaults from the particulars.
+  rudder_area_m2_ = c.rudder.area_m2 > 0 ? c.rudder.area_m2 : L * d / 60.0;
+  const double rudder_height_m = c.rudder.height_above_keel_m >= 0 ? c.rudder.height_above_keel_m : 0.4 * d;
+  p_GR_B_m_ =
+      Eigen::Vector3d(c.rudder.x_from_G_m != 0 ? c.rudder.x_from_G_m : -0.5 * L, 0, c.KG_m - rudder_height_m);
+  hull_force_z_B_m_ = c.KG_m - c.roll.hull_force_height_above_keel_over_d * d;
+
+  // Derivatives: the builtin table or the given set (both in the project's rudder sign).
+  prime_ = c.hydro.derivative_source == DerivativeSource::kMatsumuraBuiltin
+               ? hydro::matsumura_tanker().derivatives
+               : c.hydro.derivatives;
+  if (c.hydro.kind == HydroModelKind::kLinearDerivatives ||
+      c.hydro.nomoto_source == NomotoSource::kFromDerivatives) {
+    require_positive("ship.hydro.derivatives.m_minus_Yvdot", prime_.m_minus_Yvdot);
+    require_positive("ship.hydro.derivatives.Iz_minus_Nrdot", prime_.Iz_minus_Nrdot);
+  }
+  derivatives_ = hydro::dimensionalise(prime_, rho, L, U);
+  const double yaw_inertia_model_kg_m2 = derivatives_.Iz_minus_Nrdot_kg_m2;
+
+  if (c.hydro.kind == HydroModelKind::kLinearDerivatives) {
+    const hydro::NomotoIndices indices = hydro::dimensional_indices(hydro::nomoto_indices(prime_), L, U);
+    nomoto_K_per_s_ = indices.K;
+    nomoto_T_s_ = indices.T;
+    rudder_force_N_per_rad_ = derivatives_.Y_delta_N_per_rad;
+    body_inertia_kg_m2_.z() = yaw_inertia_model_kg_m2;
+  } else {
+    // Nomoto mode: K and T from the chosen source.
+    switch (c.hydro.nomoto_source) {
+      case NomotoSource::kGivenKT:
+        require_positive("ship.hydro.nomoto_K_per_s", c.hydro.nomoto_K_per_s);
+        require_positive("ship.hydro.nomoto_T_s", c.hydro.nomoto_T_s);
+        nomoto_K_per_s_ = c.hydro.nomoto_K_per_s;
+        nomoto_T_s_ = c.hydro.nomoto_T_s;
+        break;
+      case NomotoSource::kFromDerivatives: {
+        const hydro::NomotoIndices indices = hydro::dimensional_indices(hydro::nomoto_indices(prime_), L, U);
+        if (!(indices.K > 0 && indices.T > 0)) {
+          fail("ship.hydro.derivatives", indices.T, "the derivative set gives no positive Nomoto K and T");
+        }
+        nomoto_K_per_s_ = indices.K;
+        nomoto_T_s_ = indices.T;
+        break;
+      }
+      case NomotoSource::kFromMotoraKn: {
+        require_positive("ship.hydro.nomoto_T_s", c.hydro.nomoto_T_s);
+        hydro::MotoraRudder motora;
+        motora.rudder_area_m2 = rudder_area_m2_;
+        motora.lever_m = std::abs(p_GR_B_m_.x());
+        motora.normal_force_slope_per_rad = c.hydro.motora_normal_force_slope_per_rad;
+        motora.yaw_gyradius_over_length = c.hydro.motora_yaw_gyradius_over_L;
+        const double kn_prime = hydro::motora_kn_prime(L, B, d, c.Cb, motora);
+        nomoto_T_s_ = c.hydro.nomoto_T_s;
+        nomoto_K_per_s_ = hydro::kn_dimensional(kn_prime, L, U) * nomoto_T_s_;  // K = k_n T (eq. 10)
+        break;
+      }
+    }
+    require_non_negative("ship.hydro.pivot_point_forward_of_G_over_L",
+                         c.hydro.pivot_point_forward_of_G_over_L);
+    pivot_point_m_ = c.hydro.pivot_point_forward_of_G_over_L * L;
+    // Equivalent yaw derivatives with the yaw inertia incl. added inertia from Motora's kappa_z.
+    const double yaw_inertia_kg_m2 = mass_kg_ * std::pow(c.hydro.motora_yaw_gyradius_over_L * L, 2);
+    body_inertia_kg_m2_.z() = yaw_inertia_kg_m2;
+    derivatives_.Iz_minus_Nrdot_kg_m2 = yaw_inertia_kg_m2;
+    derivatives_.N_v_N_s = 0;
+    derivatives_.N_r_N_m_s = -yaw_inertia_kg_m2 / nomoto_T_s_;
+    derivatives_.N_delta_N_m_per_rad = yaw_inertia_kg_m2 * nomoto_K_per_s_ / nomoto_T_s_;
+    // Sway: the pivot relation, relaxing with the sway damping time of the derivative set.
+    nomoto_sway_time_s_ = std::abs(derivatives_.m_minus_Yvdot_kg / derivatives_.Y_v_N_s_per_m);
+    rudder_force_N_per_rad_ =
+        -0.5 * rho * rudder_area_m2_ * U * U * c.hydro.motora_normal_force_slope_per_rad;
+  }
+
+  // Roll and pitch inertia of the Bullet body.
+  body_inertia_kg_m2_.x() = roll_.inertia_kg_m2();
+  const double pitch_rigid_kg_m2 = mass_kg_ * std::pow(c.pitch_gyradius_over_L * L, 2);
+  pitch_inertia_kg_m2_ = pitch_rigid_kg_m2 * (1 + c.vertical.pitch_added_inertia_ratio);
+  body_inertia_kg_m2_.y() = pitch_inertia_kg_m2_;
+
+  // Waterline half-breadth (B/2)(1 - |2x/L|^n) with n = Cw/(1 - Cw): its area coefficient is exactly Cw.
+  waterline_exponent_ = c.Cw < 0.999 ? c.Cw / (1 - c.Cw) : 999.0;
+  const double n = waterline_exponent_;
+
+  // Heave: rho g A_w restoring, added mass a33, damping ratio.
+  waterplane_area_m2_ = c.Cw * L * B;
+  heave_stiffness_N_m_ = rho * g * waterplane_area_m2_;
+  heave_mass_kg_ = mass_kg_ * (1 + c.vertical.heave_added_mass_ratio);
+  heave_damping_N_s_m_ =
+      2 * c.vertical.heave_damping_ratio * std::sqrt(heave_stiffness_N_m_ * heave_mass_kg_);
+
+  // Pitch: GM_L = KB + BM_L - KG; KB by Morrish d (5/6 - Cb/(3 Cw)); I_L of the power-law waterline
+  // I_L = 2 int_{-L/2}^{L/2} y(x) x^2 dx = (B L^3 / 4) n / (3 (n + 3)) (B L^3/12 for a rectangle).
+  const double kb_m = d * (5.0 / 6.0 - c.Cb / (3.0 * c.Cw));
+  const double waterplane_long_inertia_m4 = B * L * L * L / 4.0 * n / (3.0 * (n + 3.0));
+  longitudinal_gm_m_ = kb_m + waterplane_long_inertia_m4 / displacement_m3_ - c.KG_m;
+  if (!(longitudinal_gm_m_ > 0)) fail("ship.KG_m", c.KG_m, "gives a longitudinal GM <= 0");
+  pitch_stiffness_N_m_ = mass_kg_ * g * longitudinal_gm_m_;
+  pitch_damping_N_m_s_ =
+      2 * c.vertical.pitch_damping_ratio * std::sqrt(pitch_stiffness_N_m_ * pitch_inertia_kg_m2_);
+
+  // Collision hull: deck and keel corners at stations along the length (a convex set: the half-breadths are
+  // concave in x). Keel flat breadth B (2 Cm - 1) (Nasu's B_bt at the draft).
+  const double z_keel = c.KG_m;          // body z of the keel (m)
+  const double z_deck = c.KG_m - c.D_m;  // body z of the deck (m, negative: above G)
+  const int stations = 24;
+  for (int i = 0; i <= stations; ++i) {
+    const double x = -0.5 * L + L * i / stations;
+    const double y_deck = waterline_half_breadth_m(x);
+    const double y_keel = keel_half_breadth_m(x);
+    hull_points_B_m_.emplace_back(x, -y_deck, z_deck);
+    hull_points_B_m_.emplace_back(x, y_deck, z_deck);
+    hull_points_B_m_.emplace_back(x, -y_keel, z_keel);
+    hull_points_B_m_.emplace_back(x, y_keel, z_keel);
+  }
+  // Clearance probes: keel at bow, midships, stern; bilge corners and waterline shoulders at midships and at
+  // the quarter lengths.
+  for (double x : {0.5 * L, 0.25 * L, 0.0, -0.25 * L, -0.5 * L}) {
+    const double y_keel = keel_half_breadth_m(x);
+    const double y_wl = waterline_half_breadth_m(x);
+    clearance_points_B_m_.emplace_back(x, 0, z_keel);
+    clearance_points_B_m_.emplace_back(x, -y_keel, z_keel);
+    clearance_points_B_m_.emplace_back(x, y_keel, z_keel);
+    clearance_points_B_m_.emplace_back(x, -y_wl, c.KG_m - d);
+    clearance_points_B_m_.emplace_back(x, y_wl, c.KG_m - d);
+  }
+}
+
+double ShipModel::waterline_half_breadth_m(double x_m) const {
+  const double t = std::abs(2 * x_m / config_.L_m);
+  if (t >= 1) return 0;
+  return 0.5 * config_.B_m * (1 - std::pow(t, waterline_exponent_));
+}
+
+double ShipModel::keel_half_breadth_m(double x_m) const {
+  const double keel_breadth_m = std::max(0.0, config_.B_m * (2 * config_.Cm - 1));
+  const double t = std::abs(2 * x_m / config_.L_m);
+  if (t >= 1) return 0;
+  return 0.5 * keel_breadth_m * (1 - std::pow(t, waterline_exponent_));
+}
+
+}  // namespace engine

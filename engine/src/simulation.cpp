@@ -1,0 +1,882 @@
+#include "engine/simulation.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/canal_bodies.hpp"
+#include "engine/controllers.hpp"
+#include "engine/rudder.hpp"
+#include "hydro/squat.hpp"
+#include "hydro/wall_effect.hpp"
+
+namespace engine {
+
+const char* to_string(EventKind kind) {
+  switch (kind) {
+    case EventKind::kCollision:
+      return "collision";
+    case EventKind::kGrounding:
+      return "grounding";
+    case EventKind::kLimitLine:
+      return "limit_line";
+  }
+  return "unknown";
+}
+
+const char* to_string(ContactSurface surface) {
+  switch (surface) {
+    case ContactSurface::kNone:
+      return "none";
+    case ContactSurface::kPortBank:
+      return "port_bank";
+    case ContactSurface::kStarboardBank:
+      return "starboard_bank";
+    case ContactSurface::kBed:
+      return "bed";
+  }
+  return "unknown";
+}
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::kDuration:
+      return "duration";
+    case StopReason::kLimitLine:
+      return "limit_line";
+    case StopReason::kYawRateLimit:
+      return "yaw_rate_limit";
+    case StopReason::kMaxDistance:
+      return "max_distance";
+    case StopReason::kCollision:
+      return "collision";
+    case StopReason::kGrounding:
+      return "grounding";
+    case StopReason::kCanalEnd:
+      return "canal_end";
+    case StopReason::kNonFinite:
+      return "non_finite";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// A contact episode ends after this long without a contact point (s): contacts flicker between substeps.
+constexpr double kContactHysteresis_s = 2.0;
+
+[[noreturn]] void fail(const std::string& field, double value, const std::string& expected) {
+  std::ostringstream message;
+  message << field << " = " << value << ": " << expected;
+  throw ConfigError(message.str());
+}
+
+const ScenarioConfig& validated(const ScenarioConfig& config) {
+  const RunConfig& run = config.run;
+  if (!(std::isfinite(run.time_step_s) && run.time_step_s > 0)) {
+    fail("run.time_step_s", run.time_step_s, "expected > 0");
+  }
+  if (run.substeps < 1) fail("run.substeps", run.substeps, "expected an integer >= 1");
+  if (!(std::isfinite(run.duration_s) && run.duration_s > 0))
+    fail("run.duration_s", run.duration_s, "expected > 0");
+  if (!(std::isfinite(config.recorder.output_interval_s) && config.recorder.output_interval_s > 0)) {
+    fail("recorder.output_interval_s", config.recorder.output_interval_s, "expected > 0");
+  }
+  if (auto message = validate(config.canal)) throw ConfigError(*message);
+  if (auto message = validate(config.control)) throw ConfigError(*message);
+  const InitialState& s = config.initial;
+  for (double value : {s.station_m, s.offset_m, s.heading_rad, s.sway_m_s, s.yaw_rate_rad_s, s.roll_rad,
+                       s.heave_offset_m, s.pitch_rad, s.rudder_rad}) {
+    if (!std::isfinite(value)) fail("initial", value, "expected finite initial values");
+  }
+  return config;
+}
+
+double wrap(double angle_rad) { return std::remainder(angle_rad, 2 * hydro::kPi); }
+
+// The body's kinematics in the manoeuvring axes (heading-rotated horizontal frame).
+struct Kinematics {
+  btVector3 position_m;
+  btMatrix3x3 basis;  // body to earth
+  double roll_rad = 0, pitch_rad = 0, heading_rad = 0;
+  double cos_psi = 1, sin_psi = 0;
+  double u = 0, v = 0, w = 0;  // m/s
+  double p = 0, q = 0, r = 0;  // rad/s
+};
+
+// velocity_m_s, omega_rad_s: the world-frame velocities to project (see
+// Simulation::Impl::current_kinematics).
+Kinematics kinematics(const btRigidBody& body, const btVector3& velocity, const btVector3& omega) {
+  Kinematics k;
+  const btTransform& transform = body.getCenterOfMassTransform();
+  k.position_m = transform.getOrigin();
+  k.basis = transform.getBasis();
+  // ZYX Euler angles: R = Rz(psi) Ry(theta) Rx(phi).
+  const btMatrix3x3& R = k.basis;
+  k.heading_rad = std::atan2(R[1][0], R[0][0]);
+  k.pitch_rad = std::asin(std::clamp(-R[2][0], -1.0, 1.0));
+  k.roll_rad = std::atan2(R[2][1], R[2][2]);
+  k.cos_psi = std::cos(k.heading_rad);
+  k.sin_psi = std::sin(k.heading_rad);
+  k.u = k.cos_psi * velocity.x() + k.sin_psi * velocity.y();
+  k.v = -k.sin_psi * velocity.x() + k.cos_psi * velocity.y();
+  k.w = velocity.z();
+  k.p = k.cos_psi * omega.x() + k.sin_psi * omega.y();
+  k.q = -k.sin_psi * omega.x() + k.cos_psi * omega.y();
+  k.r = omega.z();
+  return k;
+}
+
+// Everything the force model computes for one state.
+struct ForceModelOutput {
+  // Accelerations in the manoeuvring axes: u', v' (m/s^2), w' vertical (m/s^2), p', q', r' (rad/s^2).
+  double u_dot = 0, v_dot = 0, w_dot = 0, p_dot = 0, q_dot = 0, r_dot = 0;
+  Wrench hull, rudder, wall, hydrostatic, roll_restoring, squat;
+  CanalLocation location;
+  double offset_centre_m = 0;  // from the local channel centre (m)
+  double width_m = 0;          // local width at half draft (m)
+  double depth_m = 0;          // local depth (m)
+  double heading_rel_axis_rad = 0;
+  double squat_sinkage_m = 0, squat_trim_rad = 0, squat_max_m = 0;
+};
+
+}  // namespace
+
+struct Simulation::Impl {
+  ScenarioConfig config;
+  ShipModel model;
+  CanalGeometry canal;
+
+  // Bullet world (members in construction order; destroyed in reverse).
+  btDefaultCollisionConfiguration collision_configuration;
+  btCollisionDispatcher dispatcher{&collision_configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_configuration};
+  btConvexHullShape hull_shape;
+  std::unique_ptr<btRigidBody> ship;
+  std::unique_ptr<CanalBodies> canal_bodies;
+
+  // Control.
+  std::unique_ptr<Controller> controller;
+  RudderActuator rudder;
+  double rudder_command_rad = 0;
+
+  // Time: counted in substeps so that the clock is exact.
+  double substep_s = 0;
+  std::int64_t substep_count = 0;
+  std::size_t step_count = 0;
+  std::size_t record_every_steps = 1;
+  bool bare = false;
+
+  // Per-substep caches (no allocation in the loop).
+  std::size_t canal_hint = 0;
+  double wall_width_cached_m = -1, wall_depth_cached_m = -1, wall_factor = 1;
+  hydro::WallRangeFlags wall_setup_flags;
+  double squat_speed_cached_m_s = -1, squat_depth_cached_m = -1;
+  double squat_sinkage_m = 0, squat_trim_rad = 0, squat_max_m = 0;
+  double channel_area_m2 = 0;
+  btVector3 pre_velocity{0, 0, 0}, pre_omega{0, 0, 0};
+  // World-frame accelerations the last substep applied (m/s^2, rad/s^2): Bullet's symplectic Euler holds the
+  // velocity half a substep behind the position (leapfrog); adding half a substep of them gives the velocity
+  // at the position's time, at which the velocity-dependent forces are evaluated (second order in the
+  // substep).
+  btVector3 last_acceleration{0, 0, 0}, last_alpha{0, 0, 0};
+  static constexpr std::size_t kMaxClearancePoints = 32;
+
+  // Run bookkeeping.
+  double start_station_m = 0, start_offset_m = 0;
+  double min_offset_m = 0, max_offset_m = 0;
+  double steering_time_s = 0;
+  bool stop_requested = false;
+  StopReason requested_reason = StopReason::kDuration;
+  struct Episode {
+    bool active = false;
+    std::size_t event_index = 0;
+    double last_contact_s = 0;
+  };
+  std::array<Episode, 3> episodes;
+  bool limit_line_recorded = false;
+  ShipState state;
+  RunResult result;
+
+  explicit Impl(const ScenarioConfig& scenario);
+  ~Impl();
+
+  double time_s() const { return static_cast<double>(substep_count) * substep_s; }
+  // The body's kinematics at the position's time: velocities advanced by half a substep of the last
+  // accelerations (see last_acceleration).
+  Kinematics current_kinematics() const {
+    const double half = 0.5 * substep_s;
+    return kinematics(*ship, ship->getLinearVelocity() + half * last_acceleration,
+                      ship->getAngularVelocity() + half * last_alpha);
+  }
+  ForceModelOutput evaluate(const Kinematics& k, double rudder_rad);
+  void update_squat(double speed_m_s, double depth_m);
+  void pre_tick();
+  void post_tick();
+  void update_state(const Kinematics& k);
+  ControlInput control_input(const Kinematics& k, const ForceModelOutput& forces) const;
+  void record(const Kinematics& k);
+  void request_stop(StopReason reason) {
+    if (!stop_requested) {
+      stop_requested = true;
+      requested_reason = reason;
+    }
+  }
+  void finish(StopReason reason, const Kinematics& k);
+  StepStatus step();
+
+  // Bullet's internal tick callbacks (world user info = this).
+  static void pre_tick_callback(btDynamicsWorld* world, btScalar /*time_step_s*/) {
+    static_cast<Impl*>(world->getWorldUserInfo())->pre_tick();
+  }
+  static void post_tick_callback(btDynamicsWorld* world, btScalar /*time_step_s*/) {
+    static_cast<Impl*>(world->getWorldUserInfo())->post_tick();
+  }
+};
+
+namespace {
+
+std::unique_ptr<Controller> controller_for(const ControlConfig& control) {
+  try {
+    return make_controller(control);
+  } catch (const std::invalid_argument& error) {
+    throw ConfigError(error.what());
+  }
+}
+
+CanalGeometry canal_for(const CanalConfig& canal) {
+  try {
+    return CanalGeometry(canal);
+  } catch (const std::invalid_argument& error) {
+    throw ConfigError(error.what());
+  }
+}
+
+}  // namespace
+
+Simulation::Impl::Impl(const ScenarioConfig& scenario)
+    : config(validated(scenario)),
+      model(config.ship, config.environment, config.initial.speed_m_s),
+      canal(canal_for(config.canal)),
+      controller(controller_for(config.control)),
+      rudder(config.ship.rudder_actuator, config.initial.rudder_rad) {
+  const RunConfig& run = config.run;
+  substep_s = run.time_step_s / run.substeps;
+  record_every_steps = static_cast<std::size_t>(
+      std::max(1.0, std::round(config.recorder.output_interval_s / run.time_step_s)));
+
+  // World: z down, gravity +z.
+  world.setGravity(btVector3(0, 0, config.environment.gravity_m_s2));
+  world.setInternalTickCallback(pre_tick_callback, this, true);
+  world.setInternalTickCallback(post_tick_callback, this, false);
+
+  // Canal bodies.
+  CanalBodyOptions canal_options;
+  canal_options.friction = config.ship.friction;
+  canal_options.restitution = config.ship.restitution;
+  canal_bodies = std::make_unique<CanalBodies>(canal, canal_options);
+  canal_bodies->add_to_world(world);
+
+  // Ship body: a convex hull of the hull form's points, mass from displacement, the model's inertia.
+  for (const Eigen::Vector3d& point : model.hull_points_B_m()) {
+    hull_shape.addPoint(btVector3(point.x(), point.y(), point.z()), false);
+  }
+  hull_shape.recalcLocalAabb();
+  hull_shape.setMargin(0.02);
+  const Eigen::Vector3d& inertia = model.body_inertia_kg_m2();
+  btRigidBody::btRigidBodyConstructionInfo info(model.mass_kg(), nullptr, &hull_shape,
+                                                btVector3(inertia.x(), inertia.y(), inertia.z()));
+  info.m_linearDamping = 0;
+  info.m_angularDamping = 0;
+  info.m_friction = config.ship.friction;
+  info.m_restitution = config.ship.restitution;
+  info.m_linearSleepingThreshold = 0;
+  info.m_angularSleepingThreshold = 0;
+
+  // Initial pose: station/offset/heading relative to the canal axis, G at its static depth plus the offset.
+  const InitialState& initial = config.initial;
+  const Eigen::Vector2d xy = canal.point_at_m(initial.station_m, initial.offset_m);
+  const double heading_rad = canal.axis_heading_rad(initial.station_m) + initial.heading_rad;
+  btQuaternion orientation;
+  orientation.setEulerZYX(heading_rad, initial.pitch_rad, initial.roll_rad);
+  btTransform start(orientation,
+                    btVector3(xy.x(), xy.y(), model.static_G_depth_m() + initial.heave_offset_m));
+  info.m_startWorldTransform = start;
+  ship = std::make_unique<btRigidBody>(info);
+  ship->setFlags(0);  // no gyroscopic term: the injected torque gives exactly I alpha
+  ship->setActivationState(DISABLE_DEACTIVATION);
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+  ship->setLinearVelocity(btVector3(c * initial.speed_m_s - s * initial.sway_m_s,
+                                    s * initial.speed_m_s + c * initial.sway_m_s, 0));
+  ship->setAngularVelocity(btVector3(0, 0, initial.yaw_rate_rad_s));
+  world.addRigidBody(ship.get());
+
+  // Channel cross-section area for the squat blockage (trapezoid rule on the half-width profile).
+  const double depth_m = config.canal.depth_m;
+  const int slices = 16;
+  for (int i = 0; i < slices; ++i) {
+    const double z0 = depth_m * i / slices, z1 = depth_m * (i + 1) / slices;
+    channel_area_m2 += (canal.half_width_at_depth_m(z0) + canal.half_width_at_depth_m(z1)) * (z1 - z0);
+  }
+
+  // Start bookkeeping and the first sample.
+  const Kinematics k = current_kinematics();
+  const CanalLocation location = canal.locate(Eigen::Vector2d(xy.x(), xy.y()), canal_hint);
+  start_station_m = location.station_m;
+  start_offset_m = location.offset_m;
+  min_offset_m = max_offset_m = start_offset_m;
+  RunSummary& summary = result.summary;
+  summary.min_ukc_m = summary.min_port_clearance_m = summary.min_starboard_clearance_m =
+      std::numeric_limits<double>::infinity();
+  summary.max_sway_station_m = start_station_m;
+  update_state(k);
+  if (config.recorder.enabled) record(k);
+}
+
+Simulation::Impl::~Impl() {
+  world.removeRigidBody(ship.get());
+  canal_bodies.reset();
+}
+
+void Simulation::Impl::update_squat(double speed_m_s, double depth_m) {
+  if (config.ship.vertical.squat == SquatFormula::kNone) return;
+  if (std::abs(speed_m_s - squat_speed_cached_m_s) < 0.002 * model.speed_m_s() &&
+      depth_m == squat_depth_cached_m) {
+    return;
+  }
+  squat_speed_cached_m_s = speed_m_s;
+  squat_depth_cached_m = depth_m;
+  const ShipConfig& ship_config = config.ship;
+  hydro::SquatInputs inputs;
+  inputs.length_pp_m = ship_config.L_m;
+  inputs.breadth_m = ship_config.B_m;
+  inputs.draft_m = ship_config.d_m;
+  inputs.block_coefficient = ship_config.Cb;
+  inputs.water_depth_m = depth_m;
+  inputs.speed_m_s = speed_m_s;
+  inputs.channel_area_m2 = channel_area_m2;
+  squat_sinkage_m = squat_trim_rad = squat_max_m = 0;
+  if (depth_m <= ship_config.d_m) return;  // no squat formula for water shallower than the draft
+  try {
+    const hydro::SquatResult squat = ship_config.vertical.squat == SquatFormula::kIcorels
+                                         ? hydro::squat_icorels(inputs)
+                                         : hydro::squat_barrass(inputs);
+    squat_sinkage_m = squat.midship_m;
+    squat_trim_rad = squat.pitch_rad(ship_config.L_m);
+    squat_max_m = squat.max_m;
+    if (!squat.within_validity && !result.summary.squat_outside_validity) {
+      result.summary.squat_outside_validity = true;
+      result.summary.squat_validity_note = squat.validity_note;
+    }
+  } catch (const std::domain_error& error) {
+    if (!result.summary.squat_outside_validity) {
+      result.summary.squat_outside_validity = true;
+      result.summary.squat_validity_note = error.what();
+    }
+  }
+}
+
+ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
+  ForceModelOutput out;
+  const ShipConfig& sc = config.ship;
+  const HydroModelConfig& hc = sc.hydro;
+  const hydro::DimensionalDerivatives& dd = model.derivatives();
+  const double L = sc.L_m, B = sc.B_m, d = sc.d_m;
+  const double M = model.mass_kg();
+  const double U0 = model.speed_m_s();
+
+  // Canal geometry at G, widths at half draft.
+  const CanalLocal local =
+      canal.local(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), 0.5 * d, canal_hint);
+  out.location = local.location;
+  out.width_m = local.port_half_width_at_depth_m + local.starboard_half_width_at_depth_m;
+  out.offset_centre_m = local.location.offset_m -
+                        0.5 * (local.starboard_half_width_at_depth_m - local.port_half_width_at_depth_m);
+  out.depth_m = local.depth_m;
+  out.heading_rel_axis_rad = wrap(k.heading_rad - local.location.axis_heading_rad);
+
+  // Bank effect (Matsumura table 2-1 with width and depth factors at the local b/B, h/d).
+  double Y_w = 0, N_w = 0;
+  if (hc.wall_effect) {
+    if (out.width_m != wall_width_cached_m || out.depth_m != wall_depth_cached_m) {
+      wall_width_cached_m = out.width_m;
+      wall_depth_cached_m = out.depth_m;
+      wall_setup_flags = {};
+      wall_factor = 1;
+      if (hc.wall_width_correction)
+        wall_factor *= hydro::width_factor(out.width_m / B, &wall_setup_flags.width_outside_table);
+      if (hc.wall_depth_correction)
+        wall_factor *= hydro::depth_factor(out.depth_m / d, &wall_setup_flags.depth_outside_table);
+    }
+    const double y_over_B = out.offset_centre_m / B;
+    hydro::WallCoefficients coefficients;
+    if (hc.wall_table == WallForceTable::kBeta0Row) {
+      coefficients = hydro::matsumura_wall_coefficients(y_over_B, 0.0);
+    } else {
+      coefficients = hydro::matsumura_wall_increment(y_over_B, out.heading_rel_axis_rad);
+    }
+    result.summary.wall_flags |= coefficients.flags;
+    result.summary.wall_flags |= wall_setup_flags;
+    const double dynamic_pressure = 0.5 * config.environment.water_density_kg_m3 * U0 * U0;
+    Y_w = coefficients.C_L * wall_factor * dynamic_pressure * L * d;
+    N_w = coefficients.C_N * wall_factor * dynamic_pressure * L * L * d;
+  }
+
+  // Sway and yaw.
+  const double Y_R = model.rudder_force_N_per_rad() * delta;
+  if (hc.kind == HydroModelKind::kLinearDerivatives) {
+    // Matsumura 1977 eqs. (10): (m - Y_vdot) v' = Y_v v + (Y_r - m u) r + Y_delta delta + Y_w, etc.
+    out.v_dot = (dd.Y_v_N_s_per_m * k.v + dd.Y_r_minus_mu_N_s * k.r + Y_R + Y_w) / dd.m_minus_Yvdot_kg;
+    out.r_dot = (dd.N_v_N_s * k.v + dd.N_r_N_m_s * k.r + dd.N_delta_N_m_per_rad * delta + N_w) /
+                dd.Iz_minus_Nrdot_kg_m2;
+  } else {
+    // Nomoto: T r' + r = K delta (+ the wall moment over the yaw inertia); sway v = -l_p r (Motora eqs.
+    // 5-10), relaxing towards it with the sway damping time, plus the wall side force over the sway mass.
+    const double T = model.nomoto_T_s();
+    out.r_dot = (model.nomoto_K_per_s() * delta - k.r) / T + N_w / dd.Iz_minus_Nrdot_kg_m2;
+    const double v_pivot = -model.pivot_point_m() * k.r;
+    out.v_dot = -model.pivot_point_m() * out.r_dot + (v_pivot - k.v) / model.nomoto_sway_time_s() +
+                Y_w / dd.m_minus_Yvdot_kg;
+  }
+  out.u_dot = hc.surge == SurgeModel::kMatsumuraXZero ? k.r * k.v : (U0 - k.u) / 2.0;
+
+  // Lateral forces at their points of action: the total side force M (v' + u r) splits into the rudder's
+  // (at the rudder's centre) and the hull's (incl. the wall's, at half draft).
+  const double Y_total = M * (out.v_dot + k.u * k.r);
+  const double Y_hull_and_wall = Y_total - Y_R;
+  const double z_H = model.hull_force_z_B_m();
+  const double z_R = model.p_GR_B_m().z();
+  out.rudder.fy_N = Y_R;
+  out.rudder.mx_N_m = -z_R * Y_R;
+  out.rudder.mz_N_m = model.p_GR_B_m().x() * Y_R;
+  out.wall.fy_N = Y_w;
+  out.wall.mx_N_m = -z_H * Y_w;
+  out.wall.mz_N_m = N_w;
+  out.hull.fx_N = M * (out.u_dot - k.r * k.v);
+  out.hull.fy_N = Y_hull_and_wall - Y_w;
+  out.hull.mx_N_m = -z_H * out.hull.fy_N;
+  out.hull.mz_N_m = dd.Iz_minus_Nrdot_kg_m2 * out.r_dot - N_w - out.rudder.mz_N_m;
+
+  // Heave and pitch about the floating equilibrium, shifted by squat.
+  const VerticalConfig& vc = sc.vertical;
+  const double speed = std::hypot(k.u, k.v);
+  update_squat(speed, out.depth_m);
+  out.squat_sinkage_m = squat_sinkage_m;
+  out.squat_trim_rad = squat_trim_rad;
+  out.squat_max_m = squat_max_m;
+  const double heave_error_m = k.position_m.z() - model.static_G_depth_m();
+  if (vc.enabled) {
+    out.hydrostatic.fz_N = -model.heave_stiffness_N_m() * heave_error_m - model.heave_damping_N_s_m() * k.w;
+    out.squat.fz_N = model.heave_stiffness_N_m() * squat_sinkage_m;
+    out.w_dot = (out.hydrostatic.fz_N + out.squat.fz_N) / model.heave_mass_kg();
+    out.hydrostatic.my_N_m =
+        -model.pitch_stiffness_N_m() * std::sin(k.pitch_rad) - model.pitch_damping_N_m_s() * k.q;
+    out.squat.my_N_m = model.pitch_stiffness_N_m() * std::sin(squat_trim_rad);
+    out.q_dot = (out.hydrostatic.my_N_m + out.squat.my_N_m) / model.pitch_inertia_kg_m2();
+  } else {
+    // Locked: deadbeat back to the static draft and even keel within one substep (semi-implicit Euler).
+    const double h = substep_s;
+    out.w_dot = -(heave_error_m + k.w * h) / (h * h);
+    out.q_dot = -(k.pitch_rad + k.q * h) / (h * h);
+  }
+
+  // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; MODELS.md section 3).
+  if (sc.roll.enabled) {
+    out.roll_restoring.mx_N_m = model.roll().moment_N_m(k.roll_rad, k.p);
+    const double external = out.hull.mx_N_m + out.wall.mx_N_m + out.rudder.mx_N_m;
+    out.p_dot = (out.roll_restoring.mx_N_m + external) / model.roll().inertia_kg_m2();
+  } else {
+    const double h = substep_s;
+    out.p_dot = -(k.roll_rad + k.p * h) / (h * h);
+  }
+  return out;
+}
+
+void Simulation::Impl::pre_tick() {
+  if (bare) return;
+  btRigidBody& body = *ship;
+  const Kinematics k = current_kinematics();
+  // The rudder angle at this substep's position time t_n. The leapfrog kick spans [t_n - h/2, t_n + h/2]: an
+  // ideal rudder that jumps at t_n (a new command) acts with the mean of the two angles over it; a
+  // rate-limited one is continuous and acts with its angle at t_n.
+  const double delta_before = rudder.angle_rad();
+  const double delta_after = rudder.step(rudder_command_rad, substep_s);
+  // (The very first substep is the leapfrog start: its half kick spans [0, h/2] only, after the jump.)
+  const double delta = !config.ship.rudder_actuator.ideal ? delta_before
+                       : substep_count == 0               ? delta_after
+                                                          : 0.5 * (delta_before + delta_after);
+  ForceModelOutput out = evaluate(k, delta);
+  // Locked degrees of freedom: deadbeat back to the static draft / even keel / upright within one substep of
+  // Bullet's own update (semi-implicit Euler on its velocities).
+  {
+    const double h = substep_s;
+    const btVector3& velocity = body.getLinearVelocity();
+    const btVector3& omega = body.getAngularVelocity();
+    if (!config.ship.vertical.enabled) {
+      const double q_raw = -k.sin_psi * omega.x() + k.cos_psi * omega.y();
+      out.w_dot = -(k.position_m.z() - model.static_G_depth_m() + velocity.z() * h) / (h * h);
+      out.q_dot = -(k.pitch_rad + q_raw * h) / (h * h);
+    }
+    if (!config.ship.roll.enabled) {
+      const double p_raw = k.cos_psi * omega.x() + k.sin_psi * omega.y();
+      out.p_dot = -(k.roll_rad + p_raw * h) / (h * h);
+    }
+  }
+
+  // World accelerations that give the model's body-axis accelerations: a = R(psi) (u' - r v, v' + r u, w').
+  const double a_x_h = out.u_dot - k.r * k.v;
+  const double a_y_h = out.v_dot + k.r * k.u;
+  const btVector3 x_h(k.cos_psi, k.sin_psi, 0), y_h(-k.sin_psi, k.cos_psi, 0), z_w(0, 0, 1);
+  const btVector3 acceleration = a_x_h * x_h + a_y_h * y_h + out.w_dot * z_w;
+  // Angular: the horizontal axes turn with r, so alpha = (p' - r q) x_h + (q' + r p) y_h + r' z.
+  const btVector3 alpha = (out.p_dot - k.r * k.q) * x_h + (out.q_dot + k.r * k.p) * y_h + out.r_dot * z_w;
+  const btVector3& inertia_local = body.getLocalInertia();
+  const btMatrix3x3& R = k.basis;
+  const btVector3 alpha_body = R.transpose() * alpha;
+  const btVector3 torque = R * (alpha_body * inertia_local);
+  last_acceleration = acceleration;
+  last_alpha = alpha;
+  // Leapfrog start: the first substep applies half of it, so that Bullet's velocity becomes v(h/2).
+  const double start_factor = substep_count == 0 ? 0.5 : 1.0;
+
+  // Forces are only cleared after a whole stepSimulation: clear and re-apply (gravity included in the model).
+  body.clearForces();
+  body.applyCentralForce(acceleration * (model.mass_kg() * start_factor));
+  body.applyTorque(torque * start_factor);
+  pre_velocity = body.getLinearVelocity();
+  pre_omega = body.getAngularVelocity();
+}
+
+void Simulation::Impl::post_tick() {
+  ++substep_count;
+  if (bare) return;
+  const double t = time_s();
+  const btTransform& transform = ship->getCenterOfMassTransform();
+  const btVector3& origin = transform.getOrigin();
+
+  // Contacts with the banks and the bed: points with distance <= 0 only (manifolds keep far points too).
+  std::array<bool, 3> touched{false, false, false};
+  std::array<double, 3> depth{0, 0, 0}, impulse{0, 0, 0}, closing{0, 0, 0};
+  std::array<btVector3, 3> point_B;
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int i = 0; i < manifolds; ++i) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(i);
+    const bool ship_is_a = manifold->getBody0() == ship.get();
+    if (!ship_is_a && manifold->getBody1() != ship.get()) continue;
+    const std::optional<CanalPart> part =
+        canal_bodies->classify(ship_is_a ? manifold->getBody1() : manifold->getBody0());
+    if (!part) continue;
+    const std::size_t index = static_cast<std::size_t>(*part);
+    for (int j = 0; j < manifold->getNumContacts(); ++j) {
+      const btManifoldPoint& point = manifold->getContactPoint(j);
+      if (point.getDistance() > 0) continue;
+      // The ship's local point (its convex shape's frame = the body frame at G); the world positions of a
+      // compound's points are not always refreshed.
+      const btVector3 local_on_ship = ship_is_a ? point.m_localPointA : point.m_localPointB;
+      const btVector3 on_ship = transform * local_on_ship;
+      // Normal from B to A; closing speed of the ship towards the canal surface (pre-solve velocity).
+      const btVector3 velocity = pre_velocity + pre_omega.cross(on_ship - origin);
+      const double normal_speed =
+          ship_is_a ? -velocity.dot(point.m_normalWorldOnB) : velocity.dot(point.m_normalWorldOnB);
+      impulse[index] += point.getAppliedImpulse();
+      if (!touched[index] || -point.getDistance() > depth[index]) {
+        depth[index] = -point.getDistance();
+        point_B[index] = local_on_ship;
+        closing[index] = std::max(0.0, normal_speed);
+      }
+      touched[index] = true;
+    }
+  }
+
+  static constexpr std::array<ContactSurface, 3> kSurface{
+      ContactSurface::kPortBank, ContactSurface::kStarboardBank, ContactSurface::kBed};
+  for (std::size_t index = 0; index < 3; ++index) {
+    Episode& episode = episodes[index];
+    if (touched[index]) {
+      if (!episode.active) {
+        episode.active = true;
+        Event event;
+        event.surface = kSurface[index];
+        event.kind = event.surface == ContactSurface::kBed ? EventKind::kGrounding : EventKind::kCollision;
+        event.time_s = t;
+        const CanalLocation location = canal.locate(Eigen::Vector2d(origin.x(), origin.y()), canal_hint);
+        event.station_m = location.station_m;
+        event.offset_m = location.offset_m;
+        event.point_x_m = point_B[index].x();
+        event.point_y_m = point_B[index].y();
+        event.point_z_m = point_B[index].z();
+        event.bow = event.point_x_m > 0;
+        event.starboard = event.point_y_m > 0;
+        event.normal_speed_m_s = closing[index];
+        episode.event_index = result.events.size();
+        result.events.push_back(event);
+        if (!result.summary.first_event) result.summary.first_event = episode.event_index;
+        const StopConditions& stop = config.run.stop;
+        if (event.kind == EventKind::kCollision && stop.on_collision) request_stop(StopReason::kCollision);
+        if (event.kind == EventKind::kGrounding && stop.on_grounding) request_stop(StopReason::kGrounding);
+      }
+      Event& event = result.events[episode.event_index];
+      event.max_penetration_m = std::max(event.max_penetration_m, depth[index]);
+      event.impulse_N_s += impulse[index];
+      event.peak_impulse_N_s = std::max(event.peak_impulse_N_s, impulse[index]);
+      event.end_time_s = t;
+      episode.last_contact_s = t;
+    } else if (episode.active && t - episode.last_contact_s > kContactHysteresis_s) {
+      episode.active = false;
+    }
+  }
+}
+
+void Simulation::Impl::update_state(const Kinematics& k) {
+  state.time_s = time_s();
+  state.x_m = k.position_m.x();
+  state.y_m = k.position_m.y();
+  state.z_m = k.position_m.z();
+  state.roll_rad = k.roll_rad;
+  state.pitch_rad = k.pitch_rad;
+  state.heading_rad = k.heading_rad;
+  const btQuaternion orientation = ship->getCenterOfMassTransform().getRotation();
+  state.qw = orientation.w();
+  state.qx = orientation.x();
+  state.qy = orientation.y();
+  state.qz = orientation.z();
+  state.u_m_s = k.u;
+  state.v_m_s = k.v;
+  state.w_m_s = k.w;
+  state.p_rad_s = k.p;
+  state.q_rad_s = k.q;
+  state.r_rad_s = k.r;
+  const CanalLocation location =
+      canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
+  state.station_m = location.station_m;
+  state.offset_m = location.offset_m;
+  state.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
+  state.rudder_rad = rudder.angle_rad();
+}
+
+ControlInput Simulation::Impl::control_input(const Kinematics& k, const ForceModelOutput& forces) const {
+  ControlInput in;
+  in.time_s = time_s();
+  in.heading_rad = k.heading_rad;
+  in.heading_rel_axis_rad = forces.heading_rel_axis_rad;
+  in.yaw_rate_rad_s = k.r;
+  in.sway_velocity_m_s = k.v;
+  in.surge_velocity_m_s = k.u;
+  in.lateral_offset_m = forces.location.offset_m;
+  in.track_displacement_m = forces.location.offset_m - start_offset_m;
+  in.wall_yaw_moment_N_m = forces.wall.mz_N_m;
+  const hydro::DimensionalDerivatives& dd = model.derivatives();
+  in.N_v_N_s = dd.N_v_N_s;
+  in.N_r_N_m_s = dd.N_r_N_m_s;
+  in.N_delta_N_m = dd.N_delta_N_m_per_rad;
+  return in;
+}
+
+void Simulation::Impl::record(const Kinematics& k) {
+  const ForceModelOutput out = evaluate(k, rudder.angle_rad());
+  Sample sample;
+  sample.time_s = time_s();
+  sample.x_m = k.position_m.x();
+  sample.y_m = k.position_m.y();
+  sample.z_m = k.position_m.z();
+  sample.station_m = out.location.station_m;
+  sample.offset_m = out.location.offset_m;
+  sample.offset_over_B = out.location.offset_m / config.ship.B_m;
+  sample.roll_rad = k.roll_rad;
+  sample.pitch_rad = k.pitch_rad;
+  sample.heading_rad = k.heading_rad;
+  sample.heading_rel_axis_rad = out.heading_rel_axis_rad;
+  sample.u_m_s = k.u;
+  sample.v_m_s = k.v;
+  sample.w_m_s = k.w;
+  sample.p_rad_s = k.p;
+  sample.q_rad_s = k.q;
+  sample.r_rad_s = k.r;
+  sample.rudder_rad = rudder.angle_rad();
+  sample.rudder_command_rad = rudder_command_rad;
+  sample.hull = out.hull;
+  sample.rudder = out.rudder;
+  sample.wall = out.wall;
+  sample.hydrostatic = out.hydrostatic;
+  sample.roll_restoring = out.roll_restoring;
+  sample.squat = out.squat;
+  sample.squat_sinkage_m = out.squat_sinkage_m;
+  sample.squat_trim_rad = out.squat_trim_rad;
+  sample.ukc_predicted_m = out.depth_m - config.ship.d_m - out.squat_max_m;
+  // Clearances of the actual pose.
+  const std::vector<Eigen::Vector3d>& points = model.clearance_points_B_m();
+  const std::size_t count = std::min(points.size(), kMaxClearancePoints);
+  std::array<Eigen::Vector3d, kMaxClearancePoints> world_points;
+  for (std::size_t i = 0; i < count; ++i) {
+    const btVector3 p = k.position_m + k.basis * btVector3(points[i].x(), points[i].y(), points[i].z());
+    world_points[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
+  }
+  const HullClearance clearance =
+      canal.clearance(std::span<const Eigen::Vector3d>(world_points.data(), count), canal_hint);
+  sample.ukc_m = clearance.bed_m;
+  sample.port_clearance_m = clearance.port_bank_m;
+  sample.starboard_clearance_m = clearance.starboard_bank_m;
+  result.samples.push_back(sample);
+}
+
+void Simulation::Impl::finish(StopReason reason, const Kinematics& k) {
+  RunSummary& summary = result.summary;
+  summary.stopped = true;
+  summary.stop_reason = reason;
+  summary.stop_time_s = time_s();
+  summary.stop_station_m = state.station_m;
+  summary.stop_offset_m = state.offset_m;
+  if (config.recorder.enabled && (result.samples.empty() || result.samples.back().time_s != time_s())) {
+    record(k);
+  }
+}
+
+StepStatus Simulation::Impl::step() {
+  if (result.summary.stopped) return StepStatus::kStopped;
+  const RunConfig& run = config.run;
+
+  // Control at the start of the step; the actuator follows the command every substep.
+  {
+    const Kinematics k = current_kinematics();
+    const ForceModelOutput forces = evaluate(k, rudder.angle_rad());
+    rudder_command_rad = controller->command_rad(control_input(k, forces), run.time_step_s);
+  }
+  // Explicit substeps: one internal step per call, so the clock is exact (no accumulator remainder).
+  for (int i = 0; i < run.substeps; ++i) world.stepSimulation(substep_s, 1, substep_s);
+  ++step_count;
+  result.summary.steps = step_count;
+
+  const Kinematics k = current_kinematics();
+  update_state(k);
+  RunSummary& summary = result.summary;
+  const double t = time_s();
+
+  // A run with NaN or infinity stops with a status, never with garbage.
+  const double values[] = {state.x_m,   state.y_m,     state.z_m,      state.u_m_s,
+                           state.v_m_s, state.r_rad_s, state.roll_rad, state.pitch_rad};
+  for (double value : values) {
+    if (!std::isfinite(value)) {
+      summary.status_message = "the ship's state became non-finite at t = " + std::to_string(t) + " s";
+      summary.stopped = true;
+      summary.stop_reason = StopReason::kNonFinite;
+      summary.stop_time_s = t;
+      return StepStatus::kStopped;
+    }
+  }
+
+  // Running statistics: sway from the initial track, steering frequency, clearances.
+  if (std::abs(rudder.angle_rad()) > 1e-12) steering_time_s += run.time_step_s;
+  min_offset_m = std::min(min_offset_m, state.offset_m);
+  max_offset_m = std::max(max_offset_m, state.offset_m);
+  summary.sway_band_m = max_offset_m - min_offset_m;
+  const double sway_m = std::abs(state.offset_m - start_offset_m);
+  if (sway_m > summary.max_sway_m) {
+    summary.max_sway_m = sway_m;
+    summary.max_sway_station_m = state.station_m;
+    summary.x0_over_L = (state.station_m - start_station_m) / config.ship.L_m;
+    summary.steering_fraction = t > 0 ? steering_time_s / t : 0;
+  }
+  {
+    const std::vector<Eigen::Vector3d>& points = model.clearance_points_B_m();
+    const std::size_t count = std::min(points.size(), kMaxClearancePoints);
+    std::array<Eigen::Vector3d, kMaxClearancePoints> world_points;
+    for (std::size_t i = 0; i < count; ++i) {
+      const btVector3 p = k.position_m + k.basis * btVector3(points[i].x(), points[i].y(), points[i].z());
+      world_points[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
+    }
+    const HullClearance clearance =
+        canal.clearance(std::span<const Eigen::Vector3d>(world_points.data(), count), canal_hint);
+    if (clearance.bed_m < summary.min_ukc_m) {
+      summary.min_ukc_m = clearance.bed_m;
+      summary.min_ukc_time_s = t;
+      summary.min_ukc_station_m = state.station_m;
+    }
+    if (clearance.port_bank_m < summary.min_port_clearance_m) {
+      summary.min_port_clearance_m = clearance.port_bank_m;
+      summary.min_port_clearance_time_s = t;
+    }
+    if (clearance.starboard_bank_m < summary.min_starboard_clearance_m) {
+      summary.min_starboard_clearance_m = clearance.starboard_bank_m;
+      summary.min_starboard_clearance_time_s = t;
+    }
+  }
+
+  // Limit line |y| > b/2 - B (offset from the local channel centre, width at half draft).
+  const double half_d = 0.5 * config.ship.d_m;
+  const double port_half = canal.half_width_at_depth_m(half_d), starboard_half = port_half;
+  const double centre_offset_m = state.offset_m - 0.5 * (starboard_half - port_half);
+  const double limit_m = 0.5 * (port_half + starboard_half) - config.ship.B_m;
+  if (std::abs(centre_offset_m) > limit_m) {
+    if (!limit_line_recorded) {
+      limit_line_recorded = true;
+      Event event;
+      event.kind = EventKind::kLimitLine;
+      event.time_s = t;
+      event.station_m = state.station_m;
+      event.offset_m = state.offset_m;
+      event.starboard = centre_offset_m > 0;
+      event.end_time_s = t;
+      result.events.push_back(event);
+      if (!summary.first_event) summary.first_event = result.events.size() - 1;
+    }
+    if (run.stop.at_limit_line) request_stop(StopReason::kLimitLine);
+  }
+  if (run.stop.max_yaw_rate_rad_s > 0 && std::abs(state.r_rad_s) > run.stop.max_yaw_rate_rad_s) {
+    request_stop(StopReason::kYawRateLimit);
+  }
+  if (run.stop.max_distance_m > 0 && state.station_m - start_station_m > run.stop.max_distance_m) {
+    request_stop(StopReason::kMaxDistance);
+  }
+  if (run.stop.at_canal_end && state.station_m > canal.length_m()) request_stop(StopReason::kCanalEnd);
+  if (t >= run.duration_s - 0.5 * substep_s) request_stop(StopReason::kDuration);
+
+  if (stop_requested) {
+    finish(requested_reason, k);
+    return StepStatus::kStopped;
+  }
+  if (config.recorder.enabled && step_count % record_every_steps == 0) record(k);
+  return StepStatus::kRunning;
+}
+
+// ---- Simulation ----
+
+Simulation::Simulation(const ScenarioConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Simulation::~Simulation() = default;
+
+StepStatus Simulation::step() { return impl_->step(); }
+
+const RunResult& Simulation::run() {
+  while (impl_->step() == StepStatus::kRunning) {
+  }
+  return impl_->result;
+}
+
+bool Simulation::stopped() const { return impl_->result.summary.stopped; }
+double Simulation::time_s() const { return impl_->time_s(); }
+const ShipState& Simulation::state() const { return impl_->state; }
+const RunResult& Simulation::result() const { return impl_->result; }
+const ShipModel& Simulation::model() const { return impl_->model; }
+const CanalGeometry& Simulation::canal() const { return impl_->canal; }
+const ScenarioConfig& Simulation::config() const { return impl_->config; }
+
+void Simulation::step_bare_bullet() {
+  Impl& impl = *impl_;
+  if (!impl.bare) {
+    impl.bare = true;
+    impl.ship->setGravity(btVector3(0, 0, 0));
+    impl.ship->clearForces();
+  }
+  for (int i = 0; i < impl.config.run.substeps; ++i)
+    impl.world.stepSimulation(impl.substep_s, 1, impl.substep_s);
+}
+
+}  // namespace engine
