@@ -5,6 +5,8 @@ format: 1
 name: matsumura_delta0
 description: Matsumura's tanker, b/B 4.8, h/d 7.9, delta = 0, start y/B 0.6
 ship:
+  vertical:
+    squat: none          # the paper has no squat (deep water)
   name: matsumura_tanker
   length_m: 300
   breadth_m: 50

@@ -428,28 +428,33 @@ void apply_override(YAML::Node root, const Override& override_value, const KeySp
                                "the base scene has no entry [" + std::to_string(segment.index) + "]"});
         return;
       }
-      next = next[static_cast<std::size_t>(segment.index)];
+      next.reset(YAML::Node(next[static_cast<std::size_t>(segment.index)]));
       if (last) {
         diagnostics.push_back({override_value.origin, 0, 0, override_value.key_path,
                                "an override must name a key inside the list entry"});
         return;
       }
     }
-    node = next;
+    node.reset(next);
     spec = child;
   }
 }
 
 YAML::Node find_node(const YAML::Node& root, const std::string& path) {
-  YAML::Node node = YAML::Clone(root);
+  // Rebinding with reset() (Node's operator= would overwrite the tree) and const lookups (which never
+  // insert).
+  YAML::Node node;
+  node.reset(root);
   for (const auto& segment : split_key_path(path)) {
-    if (!node.IsMap() || !node[segment.name]) return YAML::Node(YAML::NodeType::Undefined);
-    node = node[segment.name];
+    const YAML::Node& current = node;
+    if (!current.IsMap() || !current[segment.name]) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(current[segment.name]);
     if (segment.index >= 0) {
-      if (!node.IsSequence() || static_cast<std::size_t>(segment.index) >= node.size()) {
+      const YAML::Node& list = node;
+      if (!list.IsSequence() || static_cast<std::size_t>(segment.index) >= list.size()) {
         return YAML::Node(YAML::NodeType::Undefined);
       }
-      node = node[static_cast<std::size_t>(segment.index)];
+      node.reset(list[static_cast<std::size_t>(segment.index)]);
     }
   }
   return node;

@@ -118,7 +118,6 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
 #if SCENES_HAVE_SIMULATION
 RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   engine::ScenarioConfig config = scene.config;
-  if (!options.record_timeseries) config.recorder.enabled = false;
   engine::Simulation simulation(config);
   const double limit_s = config.run.duration_s;
   std::size_t steps = 0;

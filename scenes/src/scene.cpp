@@ -452,7 +452,7 @@ std::string resolved_yaml(const Scene& scene,
     }
     const auto segments = split_key_path(key);
     YAML::Node node = tree;
-    for (std::size_t i = 0; i + 1 < segments.size(); ++i) node = node[segments[i].name];
+    for (std::size_t i = 0; i + 1 < segments.size(); ++i) node.reset(YAML::Node(node[segments[i].name]));
     node[segments.back().name] = replacement;
   }
   return "# Resolved scene: every key of format 1 with its default filled in.\n# Source: " +

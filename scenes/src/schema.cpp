@@ -263,7 +263,7 @@ KeySpec build_scene_schema() {
                   .le(1e6),
               num("width_m", "m", "240", "width b at the waterline, bank to bank")
                   .gt(0)
-                  .le(1e4)
+                  .le(1e5)
                   .alt({"width_B"}),
               num("width_B", "B", std::nullopt, "width b / B").gt(0).le(200).alt({"width_m"}),
               num("depth_m", "m", "150", "still-water depth h").gt(0).le(1e4).alt({"depth_over_draft"}),
