@@ -12,10 +12,12 @@ add_executable(shipsim
   cmd_indices.cpp
   cmd_kappa.cpp
   cmd_hull.cpp
+  cmd_plot.cpp
 )
 target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
 target_link_libraries(shipsim PRIVATE assets)
 target_link_libraries(shipsim PRIVATE scenes)
+target_link_libraries(shipsim PRIVATE render)
 shipsim_warnings(shipsim)
 # The executable lands at the top of the build folder: build/shipsim.
 set_target_properties(shipsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -68,9 +68,11 @@ void main() {
   vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - v_world);
   if (dot(n, to_eye) < 0.0) n = -n;
   float diffuse = max(dot(n, u_sun), 0.0);
+  // A weak fill from the opposite side and below the horizon, so shaded sides keep their colour.
+  float fill = max(dot(n, normalize(vec3(-u_sun.x, -u_sun.y, 0.35))), 0.0);
   vec3 h = normalize(u_sun + to_eye);
   float spec = u_specular * pow(max(dot(n, h), 0.0), 48.0);
-  vec3 c = v_colour.rgb * (0.38 + 0.62 * diffuse) + vec3(spec);
+  vec3 c = v_colour.rgb * (0.34 + 0.56 * diffuse + 0.22 * fill) + vec3(spec);
   frag_colour = vec4(min(c, vec3(1.0)), v_colour.a * u_alpha_scale);
 }
 )";
@@ -87,7 +89,7 @@ layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 uniform vec2 u_viewport;
 uniform float u_width_px;
-const float kNear = 1e-4;
+
 void emit(vec2 s, float z, float w) {
   gl_Position = vec4(s / (0.5 * u_viewport) * w, z, w);
   EmitVertex();
@@ -95,9 +97,11 @@ void emit(vec2 s, float z, float w) {
 void main() {
   vec4 p0 = gl_in[0].gl_Position;
   vec4 p1 = gl_in[1].gl_Position;
-  if (p0.w < kNear && p1.w < kNear) return;
-  if (p0.w < kNear) p0 = mix(p0, p1, (kNear - p0.w) / (p1.w - p0.w));
-  if (p1.w < kNear) p1 = mix(p1, p0, (kNear - p1.w) / (p0.w - p1.w));
+  // Clip against the near plane (z = -w) before the divide: points behind the eye have no screen position.
+  float d0 = p0.z + p0.w, d1 = p1.z + p1.w;
+  if (d0 < 0.0 && d1 < 0.0) return;
+  if (d0 < 0.0) p0 = mix(p0, p1, d0 / (d0 - d1));
+  if (d1 < 0.0) p1 = mix(p1, p0, d1 / (d1 - d0));
   vec2 s0 = p0.xy / p0.w * 0.5 * u_viewport;
   vec2 s1 = p1.xy / p1.w * 0.5 * u_viewport;
   vec2 d = s1 - s0;
@@ -298,6 +302,22 @@ struct Camera {
 
 }  // namespace
 
+std::pair<int, int> parse_size(std::string_view text) {
+  const auto x = text.find('x');
+  int w = 0, h = 0;
+  bool ok = x != std::string_view::npos && x > 0 && x + 1 < text.size();
+  for (std::size_t i = 0; ok && i < text.size(); ++i) {
+    if (i == x) continue;
+    ok = text[i] >= '0' && text[i] <= '9' && (i < x ? w : h) < 100000;
+    if (ok) (i < x ? w : h) = (i < x ? w : h) * 10 + (text[i] - '0');
+  }
+  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192) {
+    throw std::invalid_argument("size '" + std::string(text) +
+                                "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720 (16..8192)");
+  }
+  return {w, h};
+}
+
 CameraKind parse_camera(std::string_view name) {
   if (name == "top") return CameraKind::kTopDown;
   if (name == "chase") return CameraKind::kChase;
@@ -340,10 +360,11 @@ struct Renderer::Impl {
   GpuMesh land, water, hull;
   std::vector<std::pair<GpuMesh, const Polyline*>> lines;
   GpuMesh track;
-  GpuMesh dynamic;                 // markers, arrows, section geometry: rebuilt per frame
-  double hull_top_z_B_m = 0.0;     // highest point of the hull mesh (min body z), metres
-  double hull_bottom_z_B_m = 0.0;  // lowest point (max body z)
-  double land_z_m = 0.0;           // bank-top level (min earth z of the static meshes)
+  std::vector<GLsizei> track_vertex_ends;  // per track point: vertices of the strip up to it
+  GpuMesh dynamic;                         // markers, arrows, section geometry: rebuilt per frame
+  double hull_top_z_B_m = 0.0;             // highest point of the hull mesh (min body z), metres
+  double hull_bottom_z_B_m = 0.0;          // lowest point (max body z)
+  double land_z_m = 0.0;                   // bank-top level (min earth z of the static meshes)
   PixelRect hud_rect;
 
   void make_current() {
@@ -596,13 +617,26 @@ void Renderer::Impl::upload_run() {
   }
 
   // Lines on the water: the centreline, the limit lines (as strips) and the track.
+  // Returns, per input point, the vertex count up to and including it.
   auto strip = [&](const std::vector<Vector2d>& points, GpuMesh& out) {
+    std::vector<GLsizei> ends;
     std::vector<Vertex> v;
     v.reserve(points.size());
-    for (const Vector2d& p : points) {
-      v.push_back(make_vertex(Vector3d(p.x(), p.y(), -kLineLift_m) - origin_m, Vector3d::Zero(), kWhite));
+    // Long segments are split (pieces <= 0.05 L) so that a segment through the near plane stays short on
+    // screen.
+    const double piece_m = std::max(5.0, 0.05 * L);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const int pieces =
+          i == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((points[i] - points[i - 1]).norm() / piece_m)));
+      for (int k = 1; k <= pieces; ++k) {
+        const Vector2d p =
+            i == 0 ? points[0] : points[i - 1] + (points[i] - points[i - 1]) * (double(k) / pieces);
+        v.push_back(make_vertex(Vector3d(p.x(), p.y(), -kLineLift_m) - origin_m, Vector3d::Zero(), kWhite));
+      }
+      ends.push_back(static_cast<GLsizei>(v.size()));
     }
     out.upload(v, {}, GL_STATIC_DRAW);
+    return ends;
   };
   std::vector<const Polyline*> polylines;
   if (run.canal.centreline.points_xy_m.size() >= 2) polylines.push_back(&run.canal.centreline);
@@ -616,7 +650,7 @@ void Renderer::Impl::upload_run() {
   std::vector<Vector2d> track_xy;
   track_xy.reserve(run.track.size());
   for (const TrackPoint& p : run.track) track_xy.emplace_back(p.x_m, p.y_m);
-  strip(track_xy, track);
+  track_vertex_ends = strip(track_xy, track);
 }
 
 Camera Renderer::Impl::camera(const FrameState& frame) const {
@@ -751,7 +785,7 @@ void Renderer::Impl::draw_line(const GpuMesh& mesh, GLenum primitive, GLsizei co
   glUniform2f(glGetUniformLocation(line_program, "u_viewport"), static_cast<float>(settings.width_px),
               static_cast<float>(settings.height_px));
   glUniform1f(glGetUniformLocation(line_program, "u_width_px"),
-              static_cast<float>(std::max(1.0, width_px * pixel_scale())));
+              static_cast<float>(std::max(1.5, width_px * pixel_scale())));
   glUniform4f(glGetUniformLocation(line_program, "u_colour"), colour.r, colour.g, colour.b, colour.a);
   glBindVertexArray(mesh.vao);
   glDrawArrays(primitive, 0, count);
@@ -831,7 +865,8 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
     glDepthMask(GL_FALSE);
     for (const auto& [gpu, line] : lines)
       draw_line(gpu, GL_LINE_STRIP, gpu.index_count, cam, line->colour, line->width_px);
-    draw_line(track, GL_LINE_STRIP, static_cast<GLsizei>(track_points(run, frame)), cam, run.track_colour,
+    const std::size_t shown = track_points(run, frame);
+    draw_line(track, GL_LINE_STRIP, shown == 0 ? 0 : track_vertex_ends[shown - 1], cam, run.track_colour,
               run.track_width_px);
     glDepthMask(GL_TRUE);
   }

@@ -136,14 +136,21 @@ Mesh synthetic_hull_mesh(double length_m, double breadth_m, double draft_m, doub
   }
   // Bridge house aft: a box on the deck.
   const double hx0 = -0.45 * length_m, hx1 = -0.36 * length_m, hy = 0.4 * breadth_m, hz = deck_z - 16.0;
-  const auto h0 = static_cast<std::uint32_t>(m.positions_m.size());
-  for (int c = 0; c < 8; ++c) {
-    m.positions_m.emplace_back((c & 1) ? hx1 : hx0, (c & 2) ? hy : -hy, (c & 4) ? hz : deck_z);
-    m.vertex_colours.push_back(house);
+  // Four vertices per face, so the smooth normals come out flat.
+  auto corner = [&](int c) {
+    return Vector3d((c & 1) ? hx1 : hx0, (c & 2) ? hy : -hy, (c & 4) ? hz : deck_z);
+  };
+  const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    const auto q = static_cast<std::uint32_t>(m.positions_m.size());
+    for (int c : f) {
+      m.positions_m.push_back(corner(c));
+      m.vertex_colours.push_back(house);
+    }
+    m.triangles.push_back({q, q + 1, q + 2});
+    m.triangles.push_back({q, q + 2, q + 3});
   }
-  const std::uint32_t faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                      {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (const auto& f : faces) m.triangles.push_back({h0 + f[0], h0 + f[1], h0 + f[2]});
   // Wind every triangle outward (assets::TriangleMesh's convention): its normal points away from a reference
   // inside the solid (the house's centre, or the hull's axis at mid-depth near that station).
   const std::size_t house_first = m.triangles.size() - 12;

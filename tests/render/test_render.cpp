@@ -387,6 +387,9 @@ TEST(Image, PngRoundTripAndErrors) {
 TEST(Errors, BadInputIsNamed) {
   EXPECT_THROW(render::parse_camera("sideways"), std::invalid_argument);
   EXPECT_EQ(render::parse_camera("section"), CameraKind::kCrossSection);
+  EXPECT_EQ(render::parse_size("1280x720"), std::make_pair(1280, 720));
+  EXPECT_THROW(render::parse_size("1280*720"), std::invalid_argument);
+  EXPECT_THROW(render::parse_size("8x8"), std::invalid_argument);
   render::RunHistory bad = run();
   bad.canal.meshes[0].triangles[0][1] = 1000000;
   try {

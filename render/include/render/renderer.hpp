@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -35,6 +36,9 @@ enum class CameraKind {
 // std::invalid_argument naming the value and the accepted names.
 CameraKind parse_camera(std::string_view name);
 std::string_view camera_name(CameraKind kind);
+
+// "1280x720" -> {1280, 720} (the CLI's --size). Throws std::invalid_argument naming the text and the form.
+std::pair<int, int> parse_size(std::string_view text);
 
 // Camera placement. Lengths are in ship lengths L (Hull::length_m) unless the name says metres.
 struct CameraSettings {

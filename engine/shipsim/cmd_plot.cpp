@@ -1,0 +1,179 @@
+// shipsim plot RUN_DIR... --out DIR: track plot over the canal plan (Matsumura 1977, fig. 3-2 style) and
+// time-series panels of one or more run folders (written by `shipsim run`), to PNG and SVG.
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+
+#include "command.hpp"
+#include "engine/canal.hpp"
+#include "hydro/csv.hpp"
+#include "render/image.hpp"
+#include "render/plot.hpp"
+#include "scenes/scene.hpp"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// One run folder: its scene and its time series in SI.
+struct LoadedRun {
+  scenes::Scene scene;
+  render::PlotRun plot;
+};
+
+LoadedRun load_run(const std::filesystem::path& dir, const std::optional<std::string>& label_key) {
+  const auto scene_file = dir / "scene.resolved.yaml";
+  const auto csv_file = dir / "timeseries.csv";
+  if (!std::filesystem::is_regular_file(scene_file)) {
+    throw shipsim::UsageError(dir.string() +
+                              ": not a run folder (no scene.resolved.yaml; write one with shipsim run)");
+  }
+  if (!std::filesystem::is_regular_file(csv_file)) {
+    throw shipsim::UsageError(dir.string() + ": no timeseries.csv (was output.timeseries off?)");
+  }
+  LoadedRun run;
+  try {
+    run.scene = scenes::load_scene(scene_file);
+  } catch (const std::exception& e) {
+    throw shipsim::UsageError(e.what());
+  }
+  hydro::CsvTable table;
+  try {
+    table = hydro::CsvTable::read_file(csv_file.string());
+  } catch (const hydro::CsvError& e) {
+    throw shipsim::UsageError(e.what());
+  }
+  render::PlotRun& p = run.plot;
+  const std::size_t t = table.require_column("t_s"), x = table.require_column("x_m"),
+                    y = table.require_column("y_m");
+  // Optional columns, converted from the file's degrees to SI.
+  const auto heading = table.find_column("heading_deg"), v = table.find_column("v_m_s");
+  const auto r = table.find_column("r_deg_s"), rudder = table.find_column("rudder_deg");
+  const double deg = kPi / 180.0;
+  for (std::size_t i = 0; i < table.row_count(); ++i) {
+    p.t_s.push_back(table.number(i, t));
+    p.x_m.push_back(table.number(i, x));
+    p.y_m.push_back(table.number(i, y));
+    if (heading) p.psi_rad.push_back(table.number(i, *heading) * deg);
+    if (v) p.v_m_s.push_back(table.number(i, *v));
+    if (r) p.r_rad_s.push_back(table.number(i, *r) * deg);
+    if (rudder) p.delta_rad.push_back(table.number(i, *rudder) * deg);
+  }
+  if (p.t_s.empty()) throw shipsim::UsageError(csv_file.string() + ": no rows");
+  if (label_key) {
+    if (!run.scene.document.has(*label_key)) {
+      throw shipsim::UsageError("--label " + *label_key + ": no such key in " + scene_file.string());
+    }
+    p.label = *label_key + " = " + run.scene.document.text(*label_key);
+  } else {
+    p.label = std::filesystem::absolute(dir).lexically_normal().filename().string();
+    if (p.label.empty()) p.label = dir.string();
+  }
+  return run;
+}
+
+// Walls and limit lines of one canal as polylines along its axis.
+void add_canal(render::CanalPlan& plan, const engine::CanalConfig& config, double breadth_m,
+               bool limit_lines) {
+  const engine::CanalGeometry canal(config);
+  const double length = canal.length_m();
+  const int n = std::max(2, static_cast<int>(std::ceil(length / 25.0)) + 1);
+  const double half = 0.5 * config.width_m, limit = half - breadth_m;
+  render::Polyline port{"port wall", {}, {}, 1.0}, stbd{"starboard wall", {}, {}, 1.0};
+  render::Polyline lp{"port limit line", {}, {}, 1.0}, ls{"starboard limit line", {}, {}, 1.0};
+  render::Polyline axis{"axis", {}, {}, 1.0};
+  for (int i = 0; i < n; ++i) {
+    const double s = length * i / (n - 1);
+    port.points_xy_m.push_back(canal.point_at_m(s, -half));
+    stbd.points_xy_m.push_back(canal.point_at_m(s, half));
+    lp.points_xy_m.push_back(canal.point_at_m(s, -limit));
+    ls.points_xy_m.push_back(canal.point_at_m(s, limit));
+    axis.points_xy_m.push_back(canal.axis_point_m(s));
+  }
+  plan.walls.push_back(std::move(port));
+  plan.walls.push_back(std::move(stbd));
+  if (limit_lines && limit > 0.0) {
+    plan.limit_lines.push_back(std::move(lp));
+    plan.limit_lines.push_back(std::move(ls));
+  }
+  if (!plan.centreline) plan.centreline = std::move(axis);
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x != std::string::npos) {
+      const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
+      if (w >= 200 && h >= 120 && w <= 10000 && h <= 10000) return {w, h};
+    }
+  } catch (const std::exception&) {
+  }
+  throw shipsim::UsageError("--size " + text + ": expected WIDTHxHEIGHT in pixels, at least 200x120");
+}
+
+int run_plot(const std::vector<std::string>& arguments) {
+  const shipsim::Args args(arguments, {"out", "label", "size", "outline-every", "title"}, {"quiet"});
+  if (args.positional().empty()) throw shipsim::UsageError("expected one or more RUN_DIR folders");
+  const std::filesystem::path out_dir = args.required_text("out");
+  const auto label_key = args.text("label");
+  std::vector<LoadedRun> runs;
+  for (const auto& dir : args.positional()) runs.push_back(load_run(dir, label_key));
+
+  // The canal plan: every distinct canal width among the runs (a width sweep shows each wall pair).
+  const auto& ship = runs.front().scene.config.ship;
+  render::CanalPlan plan;
+  std::set<double> widths;
+  for (const LoadedRun& r : runs) {
+    const auto& canal = r.scene.config.canal;
+    if (widths.insert(canal.width_m).second) {
+      add_canal(plan, canal, r.scene.config.ship.B_m, r.scene.config.run.stop.at_limit_line);
+    }
+  }
+  std::vector<render::PlotRun> plot_runs;
+  for (const LoadedRun& r : runs) plot_runs.push_back(r.plot);
+
+  render::TrackPlotSettings track;
+  track.ship_length_m = ship.L_m;
+  track.ship_breadth_m = ship.B_m;
+  track.title = args.text("title").value_or("track over the canal plan");
+  if (const auto outline = args.number("outline-every")) {
+    if (*outline < 0.0) throw shipsim::UsageError("--outline-every: expected ship lengths >= 0 (0 = none)");
+    track.outline_every_lengths = *outline;
+  }
+  if (const auto size = args.text("size")) std::tie(track.width_px, track.height_px) = parse_size(*size);
+  render::TimeSeriesSettings series;
+  series.ship_breadth_m = ship.B_m;
+  series.title = args.text("title").value_or("time series");
+
+  std::filesystem::create_directories(out_dir);
+  render::write_png(render::track_plot_image(plan, plot_runs, track), out_dir / "track.png");
+  render::write_text_file(render::track_plot_svg(plan, plot_runs, track), out_dir / "track.svg");
+  render::write_png(render::timeseries_image(plot_runs, series), out_dir / "timeseries.png");
+  render::write_text_file(render::timeseries_svg(plot_runs, series), out_dir / "timeseries.svg");
+  if (!args.flag("quiet")) {
+    std::cerr << "shipsim plot: " << runs.size() << " run(s); wrote track.png, track.svg, timeseries.png, "
+              << "timeseries.svg in " << out_dir.string() << "\n";
+  }
+  return shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"plot", "track plot and time-series panels of run folders (PNG and SVG)",
+     "usage: shipsim plot RUN_DIR [RUN_DIR ...] --out DIR [--label KEY] [--size WxH] [--outline-every N]\n"
+     "                    [--title TEXT] [--quiet]\n\n"
+     "Reads each RUN_DIR written by `shipsim run` (timeseries.csv, scene.resolved.yaml) and writes into "
+     "DIR:\n"
+     "  track.png, track.svg            every run's track over the canal plan (walls, limit lines b/2 - B, "
+     "axis),\n"
+     "                                  axes x/L and y/B (starboard down), ship outlines every N lengths\n"
+     "  timeseries.png, timeseries.svg  panels of y/B, heading, v, r and rudder angle against time\n\n"
+     "  --label KEY          legend text from a scene key, e.g. initial.offset_B (default: the folder name)\n"
+     "  --size WxH           track plot size in pixels (default 1400x520)\n"
+     "  --outline-every N    ship outline every N ship lengths of travel (default 1; 0 = none)\n"
+     "  --title TEXT         title of both plots\n\n"
+     "Exit codes: 0 done, 2 bad arguments or run folder, 3 an output could not be written.\n",
+     run_plot});
+
+}  // namespace
