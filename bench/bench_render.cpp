@@ -97,7 +97,7 @@ GLuint compile(GLenum type, const char* src) {
 
 // One pass over the 50k-triangle synthetic hull, seen by a chase-like camera (about the demo's screen
 // coverage).
-void BM_FloorHull50k(benchmark::State& state) {
+void BM_FloorHull50k(benchmark::State& state, bool cull) {
   RawContext gl;
   const render::Mesh hull = render::synthetic_hull_mesh(300.0, 50.0, 19.0, 27.0, kHullTriangles);
   std::vector<float> vertices;
@@ -145,6 +145,7 @@ void BM_FloorHull50k(benchmark::State& state) {
   glUseProgram(program);
   glUniformMatrix4fv(glGetUniformLocation(program, "m"), 1, GL_FALSE, mvp.data());
   glEnable(GL_DEPTH_TEST);
+  if (cull) glEnable(GL_CULL_FACE);  // the hull is wound outward, as the renderer assumes
   glViewport(0, 0, kW, kH);
   double total_ms = 0.0;
   for (auto _ : state) {
@@ -155,7 +156,7 @@ void BM_FloorHull50k(benchmark::State& state) {
     gl.read_back();
     total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
-  record(state, "floor/hull50k", total_ms);
+  record(state, cull ? "floor/hull50k_culled" : "floor/hull50k", total_ms);
 }
 
 // The demo frame: canal, 50k-triangle hull, water, lines, track, markers, arrows with labels, HUD.
@@ -184,7 +185,8 @@ void BM_DemoFrame(benchmark::State& state, render::CameraKind camera, int msaa) 
 }
 
 BENCHMARK(BM_FloorEmptyFrame)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_FloorHull50k)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FloorHull50k, two_sided, false)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_FloorHull50k, back_faces_culled, true)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_DemoFrame, chase_msaa0, render::CameraKind::kChase, 0)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
@@ -219,6 +221,10 @@ int main(int argc, char** argv) {
         "\nfloors: empty %.2f ms, bare 50k-triangle pass %.2f ms; floor + pass = %.2f ms (target: demo <= "
         "%.2f ms)\n",
         r.at("floor/empty"), r.at("floor/hull50k"), floor, 1.5 * floor);
+    if (r.count("floor/hull50k_culled")) {
+      std::printf("(the renderer culls the hull's back faces: the same bare pass culled takes %.2f ms)\n",
+                  r.at("floor/hull50k_culled"));
+    }
     for (const auto& [name, ms] : r) {
       if (name.rfind("demo/", 0) == 0)
         std::printf("%-22s %8.2f ms  ratio %.2f\n", name.c_str(), ms, ms / floor);

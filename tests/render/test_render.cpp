@@ -239,6 +239,18 @@ TEST(Content, CrossSectionShowsSinkage) {
   EXPECT_GT(differing_pixels(before, after, 6), kW * kH / 200);
 }
 
+// The synthetic hull is closed and wound outward: culling its back faces leaves the image as it was (a mesh
+// wound inward would lose its visible faces). Edge pixels may round differently: 99.9 % of channels equal.
+TEST(Content, BackFaceCullingKeepsTheClosedHullImage) {
+  for (CameraKind kind : {CameraKind::kTopDown, CameraKind::kChase, CameraKind::kCrossSection}) {
+    RenderSettings s = small(kind);
+    const Image culled = draw(s, states()[100]);
+    s.cull_hull_back_faces = false;
+    const Image two_sided = draw(s, states()[100]);
+    EXPECT_GE(render::fraction_within(culled, two_sided, 0), 0.999) << render::camera_name(kind);
+  }
+}
+
 // Every camera renders something other than a uniform frame.
 TEST(Content, EveryCameraDrawsAScene) {
   for (CameraKind kind : {CameraKind::kTopDown, CameraKind::kChase, CameraKind::kBankSide,
