@@ -86,6 +86,14 @@ const char* hull_form_name(HullForm form) {
   return "?";
 }
 
+HullMeshOptions coarse_hull_options() {
+  HullMeshOptions options;
+  options.stations = 30;
+  options.levels_below_waterline = 2;
+  options.levels_above_waterline = 1;
+  return options;
+}
+
 GeneratedHull generate_hull(const hydro::NasuHullParticulars& p, const HullMeshOptions& options) {
   if (options.stations < 8)
     throw std::invalid_argument("hull mesh: stations must be >= 8, got " + std::to_string(options.stations));

@@ -211,6 +211,8 @@ std::vector<std::string> compare_hydrostatics(const Hydrostatics& h, const State
 }
 
 std::string describe(const Hydrostatics& h, const FormCoefficients& c) {
+  // Values that round to zero at 3 decimals print as 0.000, not -0.000.
+  const auto z = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };
   std::ostringstream out;
   out << std::fixed << std::setprecision(3);
   out << "draft d            " << h.draft_m << " m (waterplane z = " << h.waterplane_z_m << " m)\n"
@@ -221,7 +223,7 @@ std::string describe(const Hydrostatics& h, const FormCoefficients& c) {
       << "midship section    " << h.section_area_m2 << " m^2 (x = " << h.section_x_m << " m)\n"
       << "C_b C_w C_m C_p    " << std::setprecision(4) << c.block << " " << c.waterplane << " " << c.midship
       << " " << c.prismatic << "\n"
-      << std::setprecision(3) << "LCB                " << h.lcb_m << " m forward of the origin\n"
+      << std::setprecision(3) << "LCB                " << z(h.lcb_m) << " m forward of the origin\n"
       << "KB                 " << h.kb_m << " m\n"
       << "BM (transverse)    " << h.bm_transverse_m << " m  (I_T " << std::setprecision(0)
       << h.inertia_transverse_m4 << " m^4)\n"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
@@ -133,6 +134,12 @@ HullShape HullShape::build(const assets::TriangleMesh& mesh_B, const CollisionSh
     if (settings.min_parts < 1 || settings.max_vertices_per_part < 4 || !(settings.concavity > 0))
       throw std::invalid_argument(
           "collision shape: need min_parts >= 1, max_vertices_per_part >= 4, concavity > 0");
+    if (mesh_B.triangles.size() > settings.max_decomposition_triangles)
+      throw std::invalid_argument(
+          "collision shape: convex decomposition of " + std::to_string(mesh_B.triangles.size()) +
+          " triangles is refused (limit max_decomposition_triangles = " +
+          std::to_string(settings.max_decomposition_triangles) +
+          "; HACD's time grows steeply): give a coarser collision mesh, e.g. assets::coarse_hull_options()");
     // HACD on the mesh (its own Vec3 types; Real is double).
     std::vector<HACD::Vec3<HACD::Real>> points;
     std::vector<HACD::Vec3<long>> triangles;

@@ -2,8 +2,10 @@
 // axes and units that do not fit the particulars are caught with a message saying what fits.
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -71,6 +73,29 @@ TEST(MeshIo, RoundTripPreservesVertexCountAndVolumeInEveryFormat) {
     std::printf("%-15s %8zu bytes  volume ratio - 1 = %.2e\n", name.c_str(),
                 static_cast<std::size_t>(fs::file_size(dir / name)), topology.signed_volume_m3 / volume - 1);
   }
+  fs::remove_all(dir);
+}
+
+TEST(MeshIo, AsciiStlWithZeroFacetNormalsImportsByItsWinding) {
+  // Facet normals of 0 0 0 (as some exporters write them): the winding alone defines the outward side.
+  const auto dir = temp_dir("zero_normals");
+  const auto box = assets::box_mesh({4.0, 2.0, 1.0, 0.0, 0.0, 0.5});
+  std::ostringstream stl;
+  stl << "solid box\n";
+  for (const auto& t : box.triangles) {
+    stl << " facet normal 0 0 0\n  outer loop\n";
+    for (const auto i : t)
+      stl << "   vertex " << box.vertices_m[i].x() << " " << box.vertices_m[i].y() << " "
+          << box.vertices_m[i].z() << "\n";
+    stl << "  endloop\n endfacet\n";
+  }
+  stl << "endsolid box\n";
+  write_text(dir / "box.stl", stl.str());
+  const auto back = assets::import_mesh(dir / "box.stl");
+  EXPECT_EQ(back.mesh_H.vertex_count(), 8u);
+  const auto topology = assets::check_topology(back.mesh_H);
+  EXPECT_TRUE(topology.sound()) << topology.message;
+  EXPECT_NEAR(topology.signed_volume_m3, 8.0, 1e-9);
   fs::remove_all(dir);
 }
 

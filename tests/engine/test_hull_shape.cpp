@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <btBulletCollisionCommon.h>
@@ -58,11 +59,7 @@ Contact deepest_contact(btCollisionShape* hull_shape, const btTransform& hull_po
 }
 
 assets::TriangleMesh coarse_hull() {
-  assets::HullMeshOptions options;
-  options.stations = 30;
-  options.levels_below_waterline = 2;
-  options.levels_above_waterline = 1;
-  return assets::generate_hull(assets::preset_particulars("ferry"), options).mesh_H;
+  return assets::generate_hull(assets::preset_particulars("ferry"), assets::coarse_hull_options()).mesh_H;
 }
 
 // The hull yawed 10 deg (bow to starboard) with its starboard side 1 cm into a bank wall y = const.
@@ -101,6 +98,21 @@ TEST(HullShape, ConvexDecomposedHullTouchingABankReportsTheTrueContactPoint) {
 
 TEST(HullShape, ConvexHullTouchingABankReportsTheTrueContactPoint) {
   expect_contact_at_true_point(engine::CollisionShapeKind::kConvexHull);
+}
+
+TEST(HullShape, DecompositionOfAFineMeshIsRefusedWithTheLimitNamed) {
+  const auto fine = assets::generate_hull(assets::preset_particulars("ferry")).mesh_H;  // 3356 triangles
+  engine::CollisionShapeSettings settings;
+  settings.kind = engine::CollisionShapeKind::kConvexDecomposition;
+  try {
+    engine::HullShape::build(fine, settings);
+    FAIL() << "a 3356-triangle decomposition was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_decomposition_triangles = 1200"), std::string::npos)
+        << e.what();
+  }
+  // The convex hull takes any size.
+  EXPECT_EQ(engine::HullShape::build(fine).part_count(), 1u);
 }
 
 TEST(HullShape, PartsAreClosedConvexMeshesAroundTheHull) {

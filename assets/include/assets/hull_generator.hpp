@@ -46,6 +46,10 @@ struct HullMeshOptions {
   int levels_above_waterline = 2;  // vertical intervals waterline -> deck (>= 1; ignored when D == d)
 };
 
+// Options for a coarse hull for collision shapes (30 stations, 2 + 1 levels: about 840 triangles, which a
+// convex decomposition handles in well under a second).
+HullMeshOptions coarse_hull_options();
+
 struct GeneratedHull {
   TriangleMesh mesh_H;                             // hull frame (see above)
   HullForm form_used = HullForm::kNasuCalibrated;  // after any fallback

@@ -1,5 +1,6 @@
 #pragma once
-// The plain triangle mesh shared by the hull generator, the importers, the canal builder and the collision shapes.
+// The plain triangle mesh shared by the hull generator, the importers, the canal builder and the collision
+// shapes.
 
 #include <array>
 #include <cstdint>
@@ -9,9 +10,11 @@
 
 namespace assets {
 
-// An indexed triangle mesh. Positions are in metres in the frame the owner documents (for hulls: the body frame,
-// MODELS.md section 1: x forward, y starboard, z down, origin at G unless stated). Triangles wind so that the
-// right-hand rule (b - a) x (c - a) gives the OUTWARD normal.
+// An indexed triangle mesh. Positions are in metres in the frame the owner documents (for hulls: the body
+// frame, MODELS.md section 1: x forward, y starboard, z down, origin at G unless stated). Triangles wind so
+// that the right-hand rule (b - a) x (c - a) gives the OUTWARD normal. Generated and imported hulls come in
+// the hull frame H (origin at midships on the design waterline; see assets/mesh_checks.hpp), and
+// assets::to_body_frame() moves them to G.
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices_m;
   std::vector<std::array<std::uint32_t, 3>> triangles;

@@ -42,6 +42,9 @@ struct CollisionShapeSettings {
   double volume_weight = 0.0;              // HACD beta
   double connect_distance = 30.0;          // joins disconnected components closer than this (HACD units)
   bool add_face_points = false;            // sample face centres too (finds concavity of coarse meshes)
+  // HACD's time grows steeply with the mesh (measured here: 836 triangles 0.4 s, 1676 5.6 s, 3356 129 s), so
+  // larger meshes are refused: decompose a coarse collision mesh (assets::coarse_hull_options()).
+  std::size_t max_decomposition_triangles = 1200;
 };
 
 // One hull's collision shape: a btConvexHullShape or a btCompoundShape of them.
