@@ -9,6 +9,7 @@ add_library(render STATIC
   src/image.cpp
   src/plot.cpp
   src/renderer.cpp
+  src/run_table.cpp
   src/sequence.cpp
   src/synthetic.cpp
   src/text.cpp

@@ -21,8 +21,7 @@ using Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// ---- The display list
-// ----------------------------------------------------------------------------------------
+// ---- The display list -----------------------------------
 
 struct PathItem {
   std::vector<Vector2d> points;  // pixels
@@ -98,8 +97,7 @@ std::string tick_label(double v, double step) {
   return buffer;
 }
 
-// ---- Raster output
-// -------------------------------------------------------------------------------------------
+// ---- Raster output --------------------------------------
 
 // Splits a path into its dashes (or returns it whole).
 std::vector<std::vector<Vector2d>> dashes(const PathItem& p) {
@@ -194,8 +192,7 @@ Image rasterize(const Figure& f) {
   return image;
 }
 
-// ---- SVG output
-// ----------------------------------------------------------------------------------------------
+// ---- SVG output -----------------------------------------
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -263,8 +260,7 @@ std::string to_svg(const Figure& f) {
   return out.str();
 }
 
-// ---- Shared layout
-// -------------------------------------------------------------------------------------------
+// ---- Shared layout --------------------------------------
 
 void check_runs(const std::vector<PlotRun>& runs) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -348,8 +344,7 @@ void draw_legend(Figure& f, const std::vector<PlotRun>& runs, double right, doub
   }
 }
 
-// ---- Track plot
-// ----------------------------------------------------------------------------------------------
+// ---- Track plot -----------------------------------------
 
 struct TrackLayout {
   Axes axes;
@@ -468,8 +463,7 @@ Figure track_figure(const CanalPlan& canal, const std::vector<PlotRun>& runs, co
   return f;
 }
 
-// ---- Time series
-// ---------------------------------------------------------------------------------------------
+// ---- Time series ----------------------------------------
 
 struct Quantity {
   const char* title;

@@ -27,8 +27,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kKnot_m_s = 1852.0 / 3600.0;
 constexpr double kLineLift_m = 0.05;  // lines on the water are drawn this far above z = 0 (earth z = -0.05)
 
-// ---- Shaders
-// -------------------------------------------------------------------------------------------------
+// ---- Shaders --------------------------------------------
 
 // Meshes: lit smooth (mode 0), lit flat from screen-space derivatives (mode 1), unlit (mode 2). Two-sided.
 constexpr const char* kMeshVertex = R"(#version 330 core
@@ -141,8 +140,7 @@ out vec4 frag_colour;
 void main() { frag_colour = vec4(mix(u_bottom, u_top, clamp(v_height, 0.0, 1.0)), 1.0); }
 )";
 
-// ---- Colours
-// -------------------------------------------------------------------------------------------------
+// ---- Colours --------------------------------------------
 
 constexpr Rgba kSkyTop{0.42f, 0.62f, 0.88f, 1.0f};
 constexpr Rgba kSkyHorizon{0.82f, 0.89f, 0.95f, 1.0f};
@@ -167,8 +165,7 @@ Rgba marker_colour(EventKind kind) {
   return {0.95f, 0.95f, 0.95f, 1.0f};
 }
 
-// ---- Geometry helpers
-// ----------------------------------------------------------------------------------------
+// ---- Geometry helpers -----------------------------------
 
 // R_EB from ZYX Euler angles (MODELS.md section 1).
 Matrix3d rotation_EB(const Pose& pose) {

@@ -18,6 +18,7 @@
 #include "render/image.hpp"
 #include "render/plot.hpp"
 #include "render/renderer.hpp"
+#include "render/run_table.hpp"
 #include "render/sequence.hpp"
 #include "render/synthetic.hpp"
 
@@ -95,8 +96,7 @@ int differing_pixels(const Image& a, const Image& b, int tolerance = 0) {
   return n;
 }
 
-// ---- Golden images
-// -------------------------------------------------------------------------------------------
+// ---- Golden images --------------------------------------
 
 // 99 % of channel values within 2 of the stored image (Drake's render-test tolerance): llvmpipe builds may
 // round a few edge pixels differently; a changed camera, colour or geometry moves far more than 1 %.
@@ -121,8 +121,7 @@ TEST(Golden, TopDown) { check_golden(CameraKind::kTopDown); }
 TEST(Golden, Chase) { check_golden(CameraKind::kChase); }
 TEST(Golden, CrossSection) { check_golden(CameraKind::kCrossSection); }
 
-// ---- Content that a blank frame cannot fake
-// -------------------------------------------------------------------
+// ---- Content that a blank frame cannot fake -------------
 
 // The pixels the hull changes lie inside the projected bounding box of its mesh and fill most of it.
 void check_hull_box(CameraKind kind) {
@@ -265,8 +264,7 @@ TEST(Content, EveryCameraDrawsAScene) {
   }
 }
 
-// ---- Determinism
-// ---------------------------------------------------------------------------------------------
+// ---- Determinism ----------------------------------------
 
 TEST(Determinism, SameSequenceGivesIdenticalPngs) {
   const auto dir = temp_dir("determinism");
@@ -289,8 +287,7 @@ TEST(Determinism, SameSequenceGivesIdenticalPngs) {
   }
 }
 
-// ---- Sequences and MP4
-// ---------------------------------------------------------------------------------------
+// ---- Sequences and MP4 ----------------------------------
 
 TEST(Sequence, ResampleInterpolatesAndTimeLapses) {
   std::vector<FrameState> in(2);
@@ -374,8 +371,7 @@ TEST(Sequence, FfmpegFailureIsReported) {
   EXPECT_FALSE(std::filesystem::exists(dir / "render.mp4"));
 }
 
-// ---- Images and errors
-// ---------------------------------------------------------------------------------------
+// ---- Images and errors ----------------------------------
 
 TEST(Image, PngRoundTripAndErrors) {
   Image img(7, 5);
@@ -416,8 +412,53 @@ TEST(Errors, BadInputIsNamed) {
   EXPECT_THROW(Renderer r(s), std::runtime_error);
 }
 
-// ---- Plots
-// ---------------------------------------------------------------------------------------------------
+// ---- Run tables (shipsim's timeseries.csv layout) -------
+
+TEST(RunTable, ColumnsConvertToFrameStates) {
+  render::ColumnTable table;
+  table.columns = {"t_s",   "x_m",        "y_m",      "z_m",          "heading_deg",    "roll_deg", "u_m_s",
+                   "v_m_s", "rudder_deg", "offset_B", "wall_force_N", "rudder_force_N", "extra"};
+  table.rows = {{0.0, 100.0, 5.0, 4.0, 90.0, -2.0, 3.0, 4.0, 10.0, 0.1, 2.0e5, 0.0, 7.0},
+                {1.0, 104.0, 5.5, 4.1, 90.0, -2.0, 3.0, 4.0, 10.0, 0.11, 0.0, -1.0e5, 7.0}};
+  const render::TableFrames out = render::frames_from_table(table, 300.0);
+  ASSERT_EQ(out.frames.size(), 2u);
+  ASSERT_EQ(out.track.size(), 2u);
+  const FrameState& f = out.frames[0];
+  EXPECT_DOUBLE_EQ(f.pose.position_m.z(), 4.0);
+  EXPECT_NEAR(f.pose.yaw_rad, kPi / 2.0, 1e-12);
+  EXPECT_NEAR(f.pose.roll_rad, -2.0 * kPi / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(f.speed_m_s, 5.0);  // hypot(3, 4)
+  EXPECT_NEAR(f.rudder_rad, 10.0 * kPi / 180.0, 1e-12);
+  EXPECT_TRUE(std::isnan(f.ukc_m));  // no ukc_m column: the HUD hides the line
+  EXPECT_EQ(f.track_count, 1u);
+  // Heading 90 degrees: body starboard is earth -x; the wall force is drawn there, abeam G on the water.
+  ASSERT_EQ(f.forces.size(), 1u);
+  EXPECT_NEAR(f.forces[0].force_N.x(), -2.0e5, 1e-6);
+  EXPECT_NEAR(f.forces[0].force_N.y(), 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(f.forces[0].origin_m.z(), 0.0);
+  // The rudder force acts at the stern: half a length astern of G (heading +y: astern is -y).
+  ASSERT_EQ(out.frames[1].forces.size(), 1u);
+  EXPECT_NEAR(out.frames[1].forces[0].origin_m.y(), 5.5 - 150.0, 1e-9);
+  table.columns.erase(table.columns.begin() + 1);
+  EXPECT_THROW(render::frames_from_table(table, 300.0), std::invalid_argument);
+}
+
+TEST(RunTable, EventsAnnotateFrames) {
+  std::vector<FrameState> frames(4);
+  for (int i = 0; i < 4; ++i) frames[static_cast<std::size_t>(i)].time_s = 10.0 * i;
+  const std::vector<render::EventMarker> events{
+      {5.0, Eigen::Vector3d::Zero(), render::event_kind_from_name("collision"), ""},
+      {12.0, Eigen::Vector3d::Zero(), render::event_kind_from_name("grounding"), "aground at 1000 m"}};
+  render::annotate_events(frames, events, 15.0);
+  EXPECT_EQ(frames[0].event_text, "");
+  EXPECT_EQ(frames[1].event_text, "bank contact");
+  EXPECT_EQ(frames[2].event_text, "aground at 1000 m");
+  EXPECT_EQ(frames[3].event_text, "");  // 18 s after the grounding: beyond the hold
+  EXPECT_EQ(render::event_kind_from_name("limit_line"), render::EventKind::kLimitLineCrossed);
+  EXPECT_EQ(render::event_kind_from_name("canal_end"), render::EventKind::kOther);
+}
+
+// ---- Plots ----------------------------------------------
 
 std::vector<render::PlotRun> three_runs() {
   std::vector<render::PlotRun> runs;
