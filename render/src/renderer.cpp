@@ -516,6 +516,7 @@ void Renderer::set_run(const RunHistory& run) {
     }
   };
   for (const Mesh& mesh : run.canal.meshes) check(mesh, "static");
+  check(run.canal.water_mesh, "water");
   check(run.hull.mesh, "hull");
   impl_->run = run;
   impl_->make_current();
@@ -592,8 +593,15 @@ void Renderer::Impl::upload_run() {
     land.upload(v, idx, GL_STATIC_DRAW);
   }
 
-  // Water: one translucent rectangle at z = 0.
-  {
+  // Water: the given surface mesh, else one translucent rectangle at z = 0.
+  if (!run.canal.water_mesh.triangles.empty()) {
+    Mesh surface = run.canal.water_mesh;
+    surface.colour = kWater;
+    surface.vertex_colours.clear();
+    surface.normals.assign(surface.positions_m.size(), Vector3d(0, 0, -1));
+    surface.flat_shaded = false;
+    to_gpu(surface, origin_m, water);
+  } else {
     std::vector<Vertex> v;
     std::vector<GLuint> idx;
     if (w.x_max_m > w.x_min_m && w.y_max_m > w.y_min_m) {

@@ -250,6 +250,35 @@ TEST(Content, BackFaceCullingKeepsTheClosedHullImage) {
   }
 }
 
+// A water mesh replaces the water rectangle: outside the mesh's strip the bed shows without the water tint.
+TEST(Content, WaterMeshReplacesTheRectangle) {
+  RenderSettings s = small(CameraKind::kTopDown);
+  s.draw_hud = false;
+  s.draw_lines = false;
+  Renderer& r = shared_renderer();
+  const FrameState& f = states()[60];
+  const Image rectangle = draw(s, f);
+  render::RunHistory strip = run();
+  // A strip 40 m wide on the port side of the axis, the whole canal long.
+  strip.canal.water_mesh.positions_m = {{0, -60, 0}, {3000, -60, 0}, {3000, -20, 0}, {0, -20, 0}};
+  strip.canal.water_mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  r.set_run(strip);
+  const Image mesh = draw(s, f);
+  r.set_run(run());
+  // Inside the strip (y = -40 m) the pixels agree; on the starboard side (y = +60 m, clear of the hull) they
+  // differ.
+  const auto inside = r.project(f, Eigen::Vector3d(f.pose.position_m.x() - 300.0, -40.0, 0.0));
+  const auto outside = r.project(f, Eigen::Vector3d(f.pose.position_m.x() - 300.0, 60.0, 0.0));
+  ASSERT_TRUE(inside && outside);
+  auto channel_sum_diff = [&](const Eigen::Vector2d& p) {
+    const auto* a = rectangle.pixel(static_cast<int>(p.x()), static_cast<int>(p.y()));
+    const auto* b = mesh.pixel(static_cast<int>(p.x()), static_cast<int>(p.y()));
+    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+  };
+  EXPECT_LE(channel_sum_diff(*inside), 3);
+  EXPECT_GT(channel_sum_diff(*outside), 20);
+}
+
 // Every camera renders something other than a uniform frame.
 TEST(Content, EveryCameraDrawsAScene) {
   for (CameraKind kind : {CameraKind::kTopDown, CameraKind::kChase, CameraKind::kBankSide,

@@ -61,7 +61,12 @@ struct StaticGeometry {
   std::vector<Mesh> meshes;           // banks, bed, anything else fixed (earth frame)
   Polyline centreline;                // the canal axis on the water
   std::vector<Polyline> limit_lines;  // the paper's limit lines (e.g. b/2 - B from the axis), on the water
-  WaterExtent water;                  // the translucent water surface
+  WaterExtent water;                  // the translucent water surface (and the cameras' framing)
+  // Optional water surface mesh (earth frame, z = 0), e.g. a strip between the banks of a curved canal; when
+  // it has triangles it is drawn instead of the WaterExtent rectangle (its colour is the renderer's water
+  // colour). The renderer's land plane only surrounds the bounding box of the meshes: give a curved canal
+  // wide bank tops.
+  Mesh water_mesh;
   double depth_m = 0.0;  // water depth h at the axis (bed at z = +h), metres; frames the section view
 };
 
