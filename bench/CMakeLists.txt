@@ -10,3 +10,9 @@ shipsim_warnings(bench_render)
 add_executable(bench_mesh bench_mesh.cpp)
 target_link_libraries(bench_mesh PRIVATE assets PkgConfig::ASSIMP benchmark::benchmark)
 shipsim_warnings(bench_mesh)
+
+# Engine: the full step (hydro + canal queries + recording) against the bare Bullet step of the same world and
+# against the reference integrator's step.
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE engine hydro benchmark::benchmark)
+shipsim_warnings(bench_step)

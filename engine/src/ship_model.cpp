@@ -215,14 +215,13 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
     hull_points_B_m_.emplace_back(x, -y_keel, z_keel);
     hull_points_B_m_.emplace_back(x, y_keel, z_keel);
   }
-  // Clearance probes: keel at bow, midships, stern; bilge corners and waterline shoulders at midships and at
-  // the quarter lengths.
-  for (double x : {0.5 * L, 0.25 * L, 0.0, -0.25 * L, -0.5 * L}) {
-    const double y_keel = keel_half_breadth_m(x);
+  // Clearance probes (9): keel centre at bow, midships and stern (the bed); midship bilge corners (sloped
+  // banks); waterline shoulders at the quarter lengths, which lead when the ship is yawed towards a bank.
+  for (double x : {0.5 * L, 0.0, -0.5 * L}) clearance_points_B_m_.emplace_back(x, 0, z_keel);
+  clearance_points_B_m_.emplace_back(0, -keel_half_breadth_m(0), z_keel);
+  clearance_points_B_m_.emplace_back(0, keel_half_breadth_m(0), z_keel);
+  for (double x : {0.25 * L, -0.25 * L}) {
     const double y_wl = waterline_half_breadth_m(x);
-    clearance_points_B_m_.emplace_back(x, 0, z_keel);
-    clearance_points_B_m_.emplace_back(x, -y_keel, z_keel);
-    clearance_points_B_m_.emplace_back(x, y_keel, z_keel);
     clearance_points_B_m_.emplace_back(x, -y_wl, c.KG_m - d);
     clearance_points_B_m_.emplace_back(x, y_wl, c.KG_m - d);
   }

@@ -105,7 +105,9 @@ double wrap(double angle_rad) { return std::remainder(angle_rad, 2 * hydro::kPi)
 struct Kinematics {
   btVector3 position_m;
   btMatrix3x3 basis;  // body to earth
-  double roll_rad = 0, pitch_rad = 0, heading_rad = 0;
+  double roll_rad = 0;
+  double sin_pitch = 0;                   // sin(theta) = -R[2][0]
+  double pitch_rad = 0, heading_rad = 0;  // only when kinematics(..., all_angles = true)
   double cos_psi = 1, sin_psi = 0;
   double u = 0, v = 0, w = 0;  // m/s
   double p = 0, q = 0, r = 0;  // rad/s
@@ -113,18 +115,24 @@ struct Kinematics {
 
 // velocity_m_s, omega_rad_s: the world-frame velocities to project (see
 // Simulation::Impl::current_kinematics).
-Kinematics kinematics(const btRigidBody& body, const btVector3& velocity, const btVector3& omega) {
+// all_angles: also the heading and pitch angles (the substeps need only their sines and cosines).
+Kinematics kinematics(const btRigidBody& body, const btVector3& velocity, const btVector3& omega,
+                      bool all_angles) {
   Kinematics k;
   const btTransform& transform = body.getCenterOfMassTransform();
   k.position_m = transform.getOrigin();
   k.basis = transform.getBasis();
   // ZYX Euler angles: R = Rz(psi) Ry(theta) Rx(phi).
   const btMatrix3x3& R = k.basis;
-  k.heading_rad = std::atan2(R[1][0], R[0][0]);
-  k.pitch_rad = std::asin(std::clamp(-R[2][0], -1.0, 1.0));
+  k.sin_pitch = std::clamp(-R[2][0], -1.0, 1.0);
   k.roll_rad = std::atan2(R[2][1], R[2][2]);
-  k.cos_psi = std::cos(k.heading_rad);
-  k.sin_psi = std::sin(k.heading_rad);
+  if (all_angles) {
+    k.heading_rad = std::atan2(R[1][0], R[0][0]);
+    k.pitch_rad = std::asin(k.sin_pitch);
+  }
+  const double horizontal = std::sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);  // cos(theta)
+  k.cos_psi = R[0][0] / horizontal;
+  k.sin_psi = R[1][0] / horizontal;
   k.u = k.cos_psi * velocity.x() + k.sin_psi * velocity.y();
   k.v = -k.sin_psi * velocity.x() + k.cos_psi * velocity.y();
   k.w = velocity.z();
@@ -183,13 +191,14 @@ struct Simulation::Impl {
   double squat_speed_cached_m_s = -1, squat_depth_cached_m = -1;
   double squat_sinkage_m = 0, squat_trim_rad = 0, squat_max_m = 0;
   double channel_area_m2 = 0;
+  double half_width_half_draft_m = 0;  // axis to either bank at z = d/2 (m)
+  double canal_depth_m = 0;            // still-water depth (m)
   btVector3 pre_velocity{0, 0, 0}, pre_omega{0, 0, 0};
   // World-frame accelerations the last substep applied (m/s^2, rad/s^2): Bullet's symplectic Euler holds the
   // velocity half a substep behind the position (leapfrog); adding half a substep of them gives the velocity
   // at the position's time, at which the velocity-dependent forces are evaluated (second order in the
   // substep).
   btVector3 last_acceleration{0, 0, 0}, last_alpha{0, 0, 0};
-  static constexpr std::size_t kMaxClearancePoints = 32;
 
   // Run bookkeeping.
   double start_station_m = 0, start_offset_m = 0;
@@ -206,6 +215,11 @@ struct Simulation::Impl {
   bool limit_line_recorded = false;
   ShipState state;
   RunResult result;
+  // The state at the end of the last step, evaluated once and shared by the snapshot, the next step's
+  // control, the statistics and the recorder.
+  Kinematics step_kinematics;
+  ForceModelOutput step_forces;
+  HullClearance step_clearance;
 
   explicit Impl(const ScenarioConfig& scenario);
   ~Impl();
@@ -213,25 +227,28 @@ struct Simulation::Impl {
   double time_s() const { return static_cast<double>(substep_count) * substep_s; }
   // The body's kinematics at the position's time: velocities advanced by half a substep of the last
   // accelerations (see last_acceleration).
-  Kinematics current_kinematics() const {
+  Kinematics current_kinematics(bool all_angles = true) const {
     const double half = 0.5 * substep_s;
     return kinematics(*ship, ship->getLinearVelocity() + half * last_acceleration,
-                      ship->getAngularVelocity() + half * last_alpha);
+                      ship->getAngularVelocity() + half * last_alpha, all_angles);
   }
-  ForceModelOutput evaluate(const Kinematics& k, double rudder_rad);
+  // all_outputs: also the heading relative to the axis (needs k's heading; the substeps skip it unless the
+  // wall table needs it).
+  ForceModelOutput evaluate(const Kinematics& k, double rudder_rad, bool all_outputs = true);
   void update_squat(double speed_m_s, double depth_m);
   void pre_tick();
   void post_tick();
-  void update_state(const Kinematics& k);
+  void refresh();
+  void update_state();
   ControlInput control_input(const Kinematics& k, const ForceModelOutput& forces) const;
-  void record(const Kinematics& k);
+  void record();
   void request_stop(StopReason reason) {
     if (!stop_requested) {
       stop_requested = true;
       requested_reason = reason;
     }
   }
-  void finish(StopReason reason, const Kinematics& k);
+  void finish(StopReason reason);
   StepStatus step();
 
   // Bullet's internal tick callbacks (world user info = this).
@@ -320,6 +337,8 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
   ship->setAngularVelocity(btVector3(0, 0, initial.yaw_rate_rad_s));
   world.addRigidBody(ship.get());
 
+  half_width_half_draft_m = canal.half_width_at_depth_m(0.5 * config.ship.d_m);
+  canal_depth_m = canal.depth_m(0);
   // Channel cross-section area for the squat blockage (trapezoid rule on the half-width profile).
   const double depth_m = config.canal.depth_m;
   const int slices = 16;
@@ -329,7 +348,6 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
   }
 
   // Start bookkeeping and the first sample.
-  const Kinematics k = current_kinematics();
   const CanalLocation location = canal.locate(Eigen::Vector2d(xy.x(), xy.y()), canal_hint);
   start_station_m = location.station_m;
   start_offset_m = location.offset_m;
@@ -338,8 +356,8 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
   summary.min_ukc_m = summary.min_port_clearance_m = summary.min_starboard_clearance_m =
       std::numeric_limits<double>::infinity();
   summary.max_sway_station_m = start_station_m;
-  update_state(k);
-  if (config.recorder.enabled) record(k);
+  refresh();
+  if (config.recorder.enabled) record();
 }
 
 Simulation::Impl::~Impl() {
@@ -385,7 +403,7 @@ void Simulation::Impl::update_squat(double speed_m_s, double depth_m) {
   }
 }
 
-ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
+ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, bool all_outputs) {
   ForceModelOutput out;
   const ShipConfig& sc = config.ship;
   const HydroModelConfig& hc = sc.hydro;
@@ -394,15 +412,16 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
   const double M = model.mass_kg();
   const double U0 = model.speed_m_s();
 
-  // Canal geometry at G, widths at half draft.
-  const CanalLocal local =
-      canal.local(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), 0.5 * d, canal_hint);
-  out.location = local.location;
-  out.width_m = local.port_half_width_at_depth_m + local.starboard_half_width_at_depth_m;
-  out.offset_centre_m = local.location.offset_m -
-                        0.5 * (local.starboard_half_width_at_depth_m - local.port_half_width_at_depth_m);
-  out.depth_m = local.depth_m;
-  out.heading_rel_axis_rad = wrap(k.heading_rad - local.location.axis_heading_rad);
+  // Canal geometry at G, widths at half draft. The canal has one cross-section along its whole length
+  // (CanalGeometry::depth_m and half_width_at_depth_m do not depend on the station), so the section values
+  // are cached at construction and only the projection onto the axis runs per substep. A canal whose section
+  // varies along the axis would call canal.local(...) here instead.
+  out.location = canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
+  out.width_m = 2 * half_width_half_draft_m;
+  out.offset_centre_m = out.location.offset_m;
+  out.depth_m = canal_depth_m;
+  const CanalLocation& location = out.location;
+  if (all_outputs) out.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
 
   // Bank effect (Matsumura table 2-1 with width and depth factors at the local b/B, h/d).
   double Y_w = 0, N_w = 0;
@@ -422,7 +441,11 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
     if (hc.wall_table == WallForceTable::kBeta0Row) {
       coefficients = hydro::matsumura_wall_coefficients(y_over_B, 0.0);
     } else {
-      coefficients = hydro::matsumura_wall_increment(y_over_B, out.heading_rel_axis_rad);
+      // Heading relative to the axis from the sines and cosines: sin(psi - a), cos(psi - a).
+      const double axis = location.axis_heading_rad;
+      const double ca = std::cos(axis), sa = std::sin(axis);
+      const double beta = std::atan2(k.sin_psi * ca - k.cos_psi * sa, k.cos_psi * ca + k.sin_psi * sa);
+      coefficients = hydro::matsumura_wall_increment(y_over_B, beta);
     }
     result.summary.wall_flags |= coefficients.flags;
     result.summary.wall_flags |= wall_setup_flags;
@@ -468,7 +491,7 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
 
   // Heave and pitch about the floating equilibrium, shifted by squat.
   const VerticalConfig& vc = sc.vertical;
-  const double speed = std::hypot(k.u, k.v);
+  const double speed = std::sqrt(k.u * k.u + k.v * k.v);
   update_squat(speed, out.depth_m);
   out.squat_sinkage_m = squat_sinkage_m;
   out.squat_trim_rad = squat_trim_rad;
@@ -478,15 +501,14 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
     out.hydrostatic.fz_N = -model.heave_stiffness_N_m() * heave_error_m - model.heave_damping_N_s_m() * k.w;
     out.squat.fz_N = model.heave_stiffness_N_m() * squat_sinkage_m;
     out.w_dot = (out.hydrostatic.fz_N + out.squat.fz_N) / model.heave_mass_kg();
-    out.hydrostatic.my_N_m =
-        -model.pitch_stiffness_N_m() * std::sin(k.pitch_rad) - model.pitch_damping_N_m_s() * k.q;
+    out.hydrostatic.my_N_m = -model.pitch_stiffness_N_m() * k.sin_pitch - model.pitch_damping_N_m_s() * k.q;
     out.squat.my_N_m = model.pitch_stiffness_N_m() * std::sin(squat_trim_rad);
     out.q_dot = (out.hydrostatic.my_N_m + out.squat.my_N_m) / model.pitch_inertia_kg_m2();
   } else {
     // Locked: deadbeat back to the static draft and even keel within one substep (semi-implicit Euler).
     const double h = substep_s;
     out.w_dot = -(heave_error_m + k.w * h) / (h * h);
-    out.q_dot = -(k.pitch_rad + k.q * h) / (h * h);
+    out.q_dot = -(std::asin(k.sin_pitch) + k.q * h) / (h * h);
   }
 
   // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; MODELS.md section 3).
@@ -504,7 +526,7 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta) {
 void Simulation::Impl::pre_tick() {
   if (bare) return;
   btRigidBody& body = *ship;
-  const Kinematics k = current_kinematics();
+  const Kinematics k = current_kinematics(false);
   // The rudder angle at this substep's position time t_n. The leapfrog kick spans [t_n - h/2, t_n + h/2]: an
   // ideal rudder that jumps at t_n (a new command) acts with the mean of the two angles over it; a
   // rate-limited one is continuous and acts with its angle at t_n.
@@ -514,7 +536,7 @@ void Simulation::Impl::pre_tick() {
   const double delta = !config.ship.rudder_actuator.ideal ? delta_before
                        : substep_count == 0               ? delta_after
                                                           : 0.5 * (delta_before + delta_after);
-  ForceModelOutput out = evaluate(k, delta);
+  ForceModelOutput out = evaluate(k, delta, false);
   // Locked degrees of freedom: deadbeat back to the static draft / even keel / upright within one substep of
   // Bullet's own update (semi-implicit Euler on its velocities).
   {
@@ -524,7 +546,7 @@ void Simulation::Impl::pre_tick() {
     if (!config.ship.vertical.enabled) {
       const double q_raw = -k.sin_psi * omega.x() + k.cos_psi * omega.y();
       out.w_dot = -(k.position_m.z() - model.static_G_depth_m() + velocity.z() * h) / (h * h);
-      out.q_dot = -(k.pitch_rad + q_raw * h) / (h * h);
+      out.q_dot = -(std::asin(k.sin_pitch) + q_raw * h) / (h * h);
     }
     if (!config.ship.roll.enabled) {
       const double p_raw = k.cos_psi * omega.x() + k.sin_psi * omega.y();
@@ -636,7 +658,46 @@ void Simulation::Impl::post_tick() {
   }
 }
 
-void Simulation::Impl::update_state(const Kinematics& k) {
+void Simulation::Impl::refresh() {
+  step_kinematics = current_kinematics();
+  step_forces = evaluate(step_kinematics, rudder.angle_rad());
+  const Kinematics& k = step_kinematics;
+  // Clearances of the actual pose from the hull's probe points: each point is projected onto the axis and
+  // measured against the bank on its own side (port-side points against the port bank, centreline points
+  // against both) and against the bed (constant section, see evaluate()).
+  HullClearance clearance;
+  clearance.port_bank_m = clearance.starboard_bank_m = clearance.bed_m =
+      std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector3d>& points = model.clearance_points_B_m();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& b = points[i];
+    const btVector3 p = k.position_m + k.basis * btVector3(b.x(), b.y(), b.z());
+    const double offset_m = canal.locate(Eigen::Vector2d(p.x(), p.y()), canal_hint).offset_m;
+    if (canal_depth_m - p.z() < clearance.bed_m) {
+      clearance.bed_m = canal_depth_m - p.z();
+      clearance.bed_point = i;
+    }
+    if (b.y() <= 0) {
+      const double gap_m = canal.starboard_bank_distance_m(-offset_m, p.z());
+      if (gap_m < clearance.port_bank_m) {
+        clearance.port_bank_m = gap_m;
+        clearance.port_point = i;
+      }
+    }
+    if (b.y() >= 0) {
+      const double gap_m = canal.starboard_bank_distance_m(offset_m, p.z());
+      if (gap_m < clearance.starboard_bank_m) {
+        clearance.starboard_bank_m = gap_m;
+        clearance.starboard_point = i;
+      }
+    }
+  }
+  step_clearance = clearance;
+  update_state();
+}
+
+void Simulation::Impl::update_state() {
+  const Kinematics& k = step_kinematics;
   state.time_s = time_s();
   state.x_m = k.position_m.x();
   state.y_m = k.position_m.y();
@@ -655,11 +716,9 @@ void Simulation::Impl::update_state(const Kinematics& k) {
   state.p_rad_s = k.p;
   state.q_rad_s = k.q;
   state.r_rad_s = k.r;
-  const CanalLocation location =
-      canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
-  state.station_m = location.station_m;
-  state.offset_m = location.offset_m;
-  state.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
+  state.station_m = step_forces.location.station_m;
+  state.offset_m = step_forces.location.offset_m;
+  state.heading_rel_axis_rad = step_forces.heading_rel_axis_rad;
   state.rudder_rad = rudder.angle_rad();
 }
 
@@ -681,8 +740,9 @@ ControlInput Simulation::Impl::control_input(const Kinematics& k, const ForceMod
   return in;
 }
 
-void Simulation::Impl::record(const Kinematics& k) {
-  const ForceModelOutput out = evaluate(k, rudder.angle_rad());
+void Simulation::Impl::record() {
+  const Kinematics& k = step_kinematics;
+  const ForceModelOutput& out = step_forces;
   Sample sample;
   sample.time_s = time_s();
   sample.x_m = k.position_m.x();
@@ -712,23 +772,14 @@ void Simulation::Impl::record(const Kinematics& k) {
   sample.squat_sinkage_m = out.squat_sinkage_m;
   sample.squat_trim_rad = out.squat_trim_rad;
   sample.ukc_predicted_m = out.depth_m - config.ship.d_m - out.squat_max_m;
-  // Clearances of the actual pose.
-  const std::vector<Eigen::Vector3d>& points = model.clearance_points_B_m();
-  const std::size_t count = std::min(points.size(), kMaxClearancePoints);
-  std::array<Eigen::Vector3d, kMaxClearancePoints> world_points;
-  for (std::size_t i = 0; i < count; ++i) {
-    const btVector3 p = k.position_m + k.basis * btVector3(points[i].x(), points[i].y(), points[i].z());
-    world_points[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
-  }
-  const HullClearance clearance =
-      canal.clearance(std::span<const Eigen::Vector3d>(world_points.data(), count), canal_hint);
+  const HullClearance& clearance = step_clearance;
   sample.ukc_m = clearance.bed_m;
   sample.port_clearance_m = clearance.port_bank_m;
   sample.starboard_clearance_m = clearance.starboard_bank_m;
   result.samples.push_back(sample);
 }
 
-void Simulation::Impl::finish(StopReason reason, const Kinematics& k) {
+void Simulation::Impl::finish(StopReason reason) {
   RunSummary& summary = result.summary;
   summary.stopped = true;
   summary.stop_reason = reason;
@@ -736,7 +787,7 @@ void Simulation::Impl::finish(StopReason reason, const Kinematics& k) {
   summary.stop_station_m = state.station_m;
   summary.stop_offset_m = state.offset_m;
   if (config.recorder.enabled && (result.samples.empty() || result.samples.back().time_s != time_s())) {
-    record(k);
+    record();
   }
 }
 
@@ -745,18 +796,13 @@ StepStatus Simulation::Impl::step() {
   const RunConfig& run = config.run;
 
   // Control at the start of the step; the actuator follows the command every substep.
-  {
-    const Kinematics k = current_kinematics();
-    const ForceModelOutput forces = evaluate(k, rudder.angle_rad());
-    rudder_command_rad = controller->command_rad(control_input(k, forces), run.time_step_s);
-  }
+  rudder_command_rad = controller->command_rad(control_input(step_kinematics, step_forces), run.time_step_s);
   // Explicit substeps: one internal step per call, so the clock is exact (no accumulator remainder).
   for (int i = 0; i < run.substeps; ++i) world.stepSimulation(substep_s, 1, substep_s);
   ++step_count;
   result.summary.steps = step_count;
 
-  const Kinematics k = current_kinematics();
-  update_state(k);
+  refresh();
   RunSummary& summary = result.summary;
   const double t = time_s();
 
@@ -786,15 +832,7 @@ StepStatus Simulation::Impl::step() {
     summary.steering_fraction = t > 0 ? steering_time_s / t : 0;
   }
   {
-    const std::vector<Eigen::Vector3d>& points = model.clearance_points_B_m();
-    const std::size_t count = std::min(points.size(), kMaxClearancePoints);
-    std::array<Eigen::Vector3d, kMaxClearancePoints> world_points;
-    for (std::size_t i = 0; i < count; ++i) {
-      const btVector3 p = k.position_m + k.basis * btVector3(points[i].x(), points[i].y(), points[i].z());
-      world_points[i] = Eigen::Vector3d(p.x(), p.y(), p.z());
-    }
-    const HullClearance clearance =
-        canal.clearance(std::span<const Eigen::Vector3d>(world_points.data(), count), canal_hint);
+    const HullClearance& clearance = step_clearance;
     if (clearance.bed_m < summary.min_ukc_m) {
       summary.min_ukc_m = clearance.bed_m;
       summary.min_ukc_time_s = t;
@@ -811,8 +849,7 @@ StepStatus Simulation::Impl::step() {
   }
 
   // Limit line |y| > b/2 - B (offset from the local channel centre, width at half draft).
-  const double half_d = 0.5 * config.ship.d_m;
-  const double port_half = canal.half_width_at_depth_m(half_d), starboard_half = port_half;
+  const double port_half = half_width_half_draft_m, starboard_half = port_half;
   const double centre_offset_m = state.offset_m - 0.5 * (starboard_half - port_half);
   const double limit_m = 0.5 * (port_half + starboard_half) - config.ship.B_m;
   if (std::abs(centre_offset_m) > limit_m) {
@@ -840,10 +877,10 @@ StepStatus Simulation::Impl::step() {
   if (t >= run.duration_s - 0.5 * substep_s) request_stop(StopReason::kDuration);
 
   if (stop_requested) {
-    finish(requested_reason, k);
+    finish(requested_reason);
     return StepStatus::kStopped;
   }
-  if (config.recorder.enabled && step_count % record_every_steps == 0) record(k);
+  if (config.recorder.enabled && step_count % record_every_steps == 0) record();
   return StepStatus::kRunning;
 }
 
