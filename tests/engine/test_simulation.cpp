@@ -190,3 +190,43 @@ TEST(Config, InvalidValuesThrowNamingTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+// The run summary against the reference's (Matsumura section 4-2, subroutine STEER with delta_s = 7.5 deg
+// from y/B = 0.6 over 10 L): maximum sway width, the station x0/L where it occurs and the steering frequency
+// (the fraction of the time up to x0 with rudder applied). The tracks coincide to the integration error, so
+// the bang-bang decisions do too: the bars only allow a decision to flip one control step.
+TEST(Summary, BangBangSwayAndSteeringFrequencyMatchTheReference) {
+  const double y_over_B = 0.6, distance_m = 10 * kL_m;
+  engine::ScenarioConfig config = engine_test::matsumura_scenario(y_over_B);
+  config.control.mode = engine::ControlMode::bang_bang;
+  config.control.bang_bang.rudder_rad = hydro::deg_to_rad(7.5);
+  config.control.bang_bang.displacement_threshold_m = 0.5 * kB_m;
+  config.run.stop.max_distance_m = distance_m;
+  engine::Simulation simulation(config);
+  const engine::RunSummary& summary = simulation.run().summary;
+
+  hydro::ReferenceModelSettings settings;
+  const hydro::ReferenceModel model(settings, config.initial.speed_m_s);
+  hydro::ReferenceRunSettings run;
+  run.start_offset_m = y_over_B * kB_m;
+  run.time_step_s = 0.05;
+  run.scheme = hydro::IntegrationScheme::kRk4;
+  run.steering.mode = hydro::SteeringMode::kBangBang;
+  run.steering.bang_bang_rudder_rad = hydro::deg_to_rad(7.5);
+  run.max_distance_m = distance_m;
+  run.record_every = 0;
+  const hydro::ReferenceRunResult reference = hydro::run_reference(model, run);
+
+  std::printf("bang-bang: max sway %.3f m (reference %.3f), x0/L %.3f (%.3f), steering %.4f (%.4f)\n",
+              summary.max_sway_m, reference.max_sway_m, summary.x0_over_L, reference.max_sway_x_m / kL_m,
+              summary.steering_fraction, reference.steering_fraction);
+  ASSERT_EQ(summary.stop_reason, engine::StopReason::kMaxDistance);
+  ASSERT_GT(reference.steering_fraction, 0.05) << "the rudder is used";
+  EXPECT_NEAR(summary.max_sway_m, reference.max_sway_m, 0.02 * kB_m);
+  EXPECT_NEAR(summary.x0_over_L, reference.max_sway_x_m / kL_m, 0.05);
+  EXPECT_NEAR(summary.steering_fraction, reference.steering_fraction, 0.01);
+}
+
+}  // namespace
