@@ -284,7 +284,22 @@ ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions&
   for (const auto& v : raw.vertices_m)
     if (!v.allFinite()) throw MeshFileError("mesh file " + quoted(path) + " has a non-finite vertex");
 
-  out.asset_extent = bounds(raw).extent_m();
+  const MeshBounds raw_bounds = bounds(raw);
+  out.asset_extent = raw_bounds.extent_m();
+  {
+    // Volume centroid by signed tetrahedra from the bounding-box centre.
+    const Eigen::Vector3d centre = 0.5 * (raw_bounds.min_m + raw_bounds.max_m);
+    double volume6 = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const auto& t : raw.triangles) {
+      const Eigen::Vector3d a = raw.vertices_m[t[0]] - centre, b = raw.vertices_m[t[1]] - centre,
+                            c = raw.vertices_m[t[2]] - centre;
+      const double v6 = a.dot(b.cross(c));
+      volume6 += v6;
+      moment += v6 * (a + b + c) / 4.0;
+    }
+    if (volume6 > 0) out.asset_centroid_offset = moment / volume6;
+  }
   // Map into the hull frame once: rotate, scale, then place the origin.
   for (auto& v : raw.vertices_m) v = options.frame.metres_per_unit * (rotation * v);
   Eigen::Vector3d shift = options.frame.offset_m;
@@ -334,8 +349,16 @@ std::vector<std::string> check_imported_extents(const ImportedMesh& imported, co
         << " axis B and its " << axis_letter[best_perm[2]] << " axis D";
     msg << " at metres_per_unit " << fmt(best_scale) << " (" << best_unit << ", within "
         << fmt(100 * best_error, 2) << " %): declare forward = +" << axis_letter[best_perm[0]] << " or -"
-        << axis_letter[best_perm[0]] << ", up = +" << axis_letter[best_perm[2]] << " or -"
-        << axis_letter[best_perm[2]] << ", metres_per_unit = " << fmt(best_scale);
+        << axis_letter[best_perm[0]] << ", up = ";
+    // The volume's centroid lies towards the deck when it is clearly off the box's centre (1 % of the depth).
+    const int up_axis = best_perm[2];
+    const double lean = imported.asset_centroid_offset[up_axis];
+    if (std::abs(lean) > 0.01 * e[up_axis])
+      msg << (lean > 0 ? "+" : "-") << axis_letter[up_axis] << " (the volume lies towards "
+          << (lean > 0 ? "+" : "-") << axis_letter[up_axis] << ", as a hull's does towards its deck)";
+    else
+      msg << "+" << axis_letter[up_axis] << " or -" << axis_letter[up_axis];
+    msg << ", metres_per_unit = " << fmt(best_scale);
   } else {
     msg << "no choice of axes and unit scale (m, mm, cm, inch, foot, km) makes the extents fit L, B, D "
            "within "

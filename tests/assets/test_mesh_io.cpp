@@ -140,7 +140,7 @@ TEST(MeshIo, WrongAxesAreCaughtAndTheFittingAxisNamed) {
   EXPECT_NE(hint.find("z axis fits L"), std::string::npos) << hint;
   EXPECT_NE(hint.find("y axis D"), std::string::npos) << hint;
   EXPECT_NE(hint.find("forward = +z"), std::string::npos) << hint;
-  EXPECT_NE(hint.find("up = +y"), std::string::npos) << hint;
+  EXPECT_NE(hint.find("up = +y (the volume lies towards +y"), std::string::npos) << hint;
   fs::remove_all(dir);
 }
 

@@ -82,6 +82,10 @@ struct ImportedMesh {
   TriangleMesh mesh_H;  // in the hull frame
   // Bounding-box extent of the raw asset in its own axes and units (before any mapping).
   Eigen::Vector3d asset_extent = Eigen::Vector3d::Zero();
+  // Centroid of the enclosed volume minus the bounding-box centre, in the asset's axes and units (zero when
+  // the mesh encloses no positive volume). A hull's centroid lies towards its wider deck: this tells up from
+  // down.
+  Eigen::Vector3d asset_centroid_offset = Eigen::Vector3d::Zero();
   AssetFrame frame;               // as declared
   std::size_t source_meshes = 0;  // meshes in the file (merged into one)
 };
@@ -96,7 +100,8 @@ ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions&
 long long declared_triangle_count(const std::filesystem::path& path);
 
 // Checks an imported hull's bounding box against the particulars (check_hull_extents) and, where it fails,
-// says which declaration would fit: which asset axis spans L, B and D, and which unit scale.
+// says which declaration would fit: which asset axis spans L, B and D, and which unit scale; the sign of up
+// from the side the volume's centroid lies on (a hull is fuller towards the deck), where that is clear.
 std::vector<std::string> check_imported_extents(const ImportedMesh& imported,
                                                 const HullDimensions& dimensions, double tolerance = 0.05);
 
