@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <stdexcept>
 
 #include "engine/canal_bodies.hpp"
 #include "engine/controllers.hpp"
+#include "engine/hull_shape.hpp"
 #include "engine/rudder.hpp"
 #include "hydro/squat.hpp"
 #include "hydro/wall_effect.hpp"
@@ -168,7 +170,8 @@ struct Simulation::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_configuration};
-  btConvexHullShape hull_shape;
+  btConvexHullShape hull_shape;         // from the particulars (no collision mesh given)
+  std::optional<HullShape> mesh_shape;  // from ShipConfig::collision_mesh_B
   std::unique_ptr<btRigidBody> ship;
   std::unique_ptr<CanalBodies> canal_bodies;
 
@@ -309,8 +312,17 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
   }
   hull_shape.recalcLocalAabb();
   hull_shape.setMargin(0.02);
+  btCollisionShape* collision_shape = &hull_shape;
+  if (!config.ship.collision_mesh_B.vertices_m.empty()) {
+    try {
+      mesh_shape.emplace(HullShape::build(config.ship.collision_mesh_B, config.ship.collision_shape));
+    } catch (const std::invalid_argument& error) {
+      throw ConfigError(std::string("ship.collision_mesh_B: ") + error.what());
+    }
+    collision_shape = mesh_shape->shape();
+  }
   const Eigen::Vector3d& inertia = model.body_inertia_kg_m2();
-  btRigidBody::btRigidBodyConstructionInfo info(model.mass_kg(), nullptr, &hull_shape,
+  btRigidBody::btRigidBodyConstructionInfo info(model.mass_kg(), nullptr, collision_shape,
                                                 btVector3(inertia.x(), inertia.y(), inertia.z()));
   info.m_linearDamping = 0;
   info.m_angularDamping = 0;

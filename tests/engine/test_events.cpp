@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "assets/hull_generator.hpp"
+#include "assets/mesh_checks.hpp"
 #include "engine_test_support.hpp"
 #include "hydro/squat.hpp"
 
@@ -13,6 +15,20 @@ namespace {
 
 using engine_test::kd_m;
 using engine_test::kL_m;
+
+// A coarse Nasu hull of the ship's particulars (assets' generator), moved to the body frame at G.
+assets::TriangleMesh tanker_mesh_B(const engine::ShipConfig& ship) {
+  hydro::NasuHullParticulars particulars;
+  particulars.length_pp_m = ship.L_m;
+  particulars.breadth_m = ship.B_m;
+  particulars.depth_m = ship.D_m;
+  particulars.draft_m = ship.d_m;
+  particulars.block_coefficient = ship.Cb;
+  particulars.waterplane_coefficient = ship.Cw;
+  particulars.midship_coefficient = ship.Cm;
+  const assets::GeneratedHull hull = assets::generate_hull(particulars, assets::coarse_hull_options());
+  return assets::to_body_frame(hull.mesh_H, Eigen::Vector3d(0, 0, ship.d_m - ship.KG_m));
+}
 
 // Step response of a damped oscillator y'' + 2 zeta w y' + w^2 y = w^2 from rest: y(t).
 double step_response(double omega_rad_s, double zeta, double t_s) {
@@ -80,8 +96,10 @@ TEST(Events, GroundingWhereTheKeelFirstReachesTheBed) {
 
 // Steered into a bank (fixed rudder 10 deg, Matsumura's canal): a collision with the bank on the side the
 // ship turns to, bow first.
-void expect_bank_collision(double rudder_rad, engine::ContactSurface expected_surface) {
+void expect_bank_collision(double rudder_rad, engine::ContactSurface expected_surface,
+                           bool mesh_hull = false) {
   engine::ScenarioConfig config = engine_test::matsumura_scenario(0.0);
+  if (mesh_hull) config.ship.collision_mesh_B = tanker_mesh_B(config.ship);
   config.control.mode = engine::ControlMode::fixed;
   config.control.fixed_rudder_rad = rudder_rad;
   config.run.stop.at_limit_line = false;
@@ -109,6 +127,12 @@ TEST(Events, StarboardRudderHitsTheStarboardBankBowFirst) {
 
 TEST(Events, PortRudderHitsThePortBankBowFirst) {
   expect_bank_collision(hydro::deg_to_rad(-10.0), engine::ContactSurface::kPortBank);
+}
+
+// The same with the collision shape from a generated Nasu hull mesh (engine::HullShape, convex hull) instead
+// of the particulars' point hull.
+TEST(Events, MeshHullHitsTheStarboardBankBowFirst) {
+  expect_bank_collision(hydro::deg_to_rad(10.0), engine::ContactSurface::kStarboardBank, true);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "assets/mesh.hpp"
 #include "engine/canal.hpp"
 #include "engine/controllers.hpp"
+#include "engine/hull_shape.hpp"
 #include "engine/rudder.hpp"
 #include "hydro/derivatives.hpp"
 #include "hydro/units.hpp"
@@ -142,6 +144,12 @@ struct ShipConfig {
   RudderConfig rudder_actuator;  // max angle and rate (engine/rudder.hpp)
   RollConfig roll;
   VerticalConfig vertical;
+  // Collision hull. Empty mesh (default): a convex hull of the particulars' form
+  // (ShipModel::hull_points_B_m). Otherwise this mesh, in the body frame (x forward, y starboard, z down, m,
+  // origin at G: see assets::to_body_frame), through engine::HullShape with collision_shape's settings
+  // (convex hull or HACD).
+  assets::TriangleMesh collision_mesh_B;
+  CollisionShapeSettings collision_shape;
   double friction = 0.3;     // Coulomb friction of the hull against banks and bed (-)
   double restitution = 0.0;  // (-)
 };
