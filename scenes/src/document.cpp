@@ -190,7 +190,8 @@ class Validator {
  private:
   YAML::Node value(const YAML::Node& node, const KeySpec& spec, const std::string& path,
                    const YAML::Mark& mark) {
-    const YAML::Mark at = node.Mark().line >= 0 ? node.Mark() : mark;
+    // The value's own position; a null value has none worth showing (it points past the key), so the key's.
+    const YAML::Mark at = node.Mark().line >= 0 && !node.IsNull() ? node.Mark() : mark;
     switch (spec.kind) {
       case KeyKind::kSection:
         return section(node, spec, path, at);

@@ -201,6 +201,10 @@ void convert(Scene& scene, Checks& checks) {
     } else {
       scene.referenced_files.push_back(d.file("ship.hull.mesh_file"));
     }
+    // engine::ShipConfig has no mesh hull yet: refuse rather than silently run the generated hull.
+    checks.error("ship.hull.kind",
+                 "a mesh hull is not supported by the engine yet (engine::ShipConfig builds the "
+                 "generated hull); use kind: generated");
   } else if (d.has("ship.hull.mesh_file")) {
     checks.error("ship.hull.mesh_file", "a mesh_file is used only with ship.hull.kind: mesh");
   }

@@ -248,7 +248,8 @@ KeySpec build_scene_schema() {
               section("hull", "the hull's shape",
                       {
                           choice("kind", {"generated", "mesh"}, "generated",
-                                 "generated: Nasu's parametric hull from the particulars; mesh: mesh_file"),
+                                 "generated: the engine's hull from the particulars; mesh: mesh_file "
+                                 "(reserved: not yet supported by the engine)"),
                           path("mesh_file", "hull mesh asset (kind mesh), relative to the scene file"),
                           choice("mesh_up_axis", {"z_down", "z_up", "y_up"}, "z_down",
                                  "the mesh file's vertical axis; turned into this code's z-down frame once"),

@@ -1,1 +1,15 @@
-# Tests of scenes.
+# Tests of the scenes library and of the shipsim commands it backs (run, check, validate, sweep, merge, table):
+# the malformed-file table, every example scene against the numbers of its paper or engine test, the sweep's
+# resume/shard/merge contract, and exit codes of the built executable (SHIPSIM_EXE).
+add_executable(test_scenes
+  test_validation.cpp
+  test_examples.cpp
+  test_sweep.cpp
+  test_cli.cpp
+)
+target_link_libraries(test_scenes PRIVATE scenes nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_scenes PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
+                                               SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_scenes shipsim)
+shipsim_warnings(test_scenes)
+gtest_discover_tests(test_scenes TEST_PREFIX "scenes." DISCOVERY_TIMEOUT 60)

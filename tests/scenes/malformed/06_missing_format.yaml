@@ -1,0 +1,2 @@
+ship:
+  length_m: 300

@@ -1,0 +1,3 @@
+format: 1
+ship:
+  lenght_m: 300

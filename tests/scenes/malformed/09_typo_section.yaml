@@ -1,0 +1,3 @@
+format: 1
+shp:
+  length_m: 300

@@ -1,0 +1,3 @@
+format: 1
+ship:
+  speed_kn: 8

@@ -1,0 +1,3 @@
+format: 1
+ship:
+  draft_m: "19"

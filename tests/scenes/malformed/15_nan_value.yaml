@@ -1,0 +1,3 @@
+format: 1
+initial:
+  offset_B: .nan

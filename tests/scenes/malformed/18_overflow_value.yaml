@@ -1,0 +1,3 @@
+format: 1
+ship:
+  breadth_m: 1e999

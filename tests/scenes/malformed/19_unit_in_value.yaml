@@ -1,0 +1,3 @@
+format: 1
+canal:
+  depth_m: 10 m

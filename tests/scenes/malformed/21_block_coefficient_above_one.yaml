@@ -1,0 +1,3 @@
+format: 1
+ship:
+  block_coefficient: 1.2

@@ -1,0 +1,3 @@
+format: 1
+ship:
+  gm_m: -0.5

@@ -1,0 +1,3 @@
+format: 1
+run:
+  engine: bulet

@@ -1,0 +1,4 @@
+format: 1
+run:
+  stop:
+    on_collision: maybe

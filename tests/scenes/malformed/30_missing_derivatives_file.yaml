@@ -1,0 +1,5 @@
+format: 1
+ship:
+  hydro:
+    model: derivatives_csv
+    derivatives_file: no_such_table.csv

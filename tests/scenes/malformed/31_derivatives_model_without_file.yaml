@@ -1,0 +1,4 @@
+format: 1
+ship:
+  hydro:
+    model: derivatives_csv

@@ -1,0 +1,4 @@
+format: 1
+control:
+  controller: fixed
+  rudder_deg: 40

@@ -1,0 +1,3 @@
+format: 1
+canal:
+  bank_slope: 20

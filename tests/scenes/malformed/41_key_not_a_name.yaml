@@ -1,0 +1,3 @@
+format: 1
+ship:
+  [a, b]: 3

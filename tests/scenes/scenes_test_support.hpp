@@ -1,0 +1,58 @@
+#pragma once
+// Helpers of the scenes tests: paths, running the shipsim executable, scratch folders.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace scenes_test {
+
+inline std::filesystem::path source_dir() { return SHIPSIM_SOURCE_DIR; }
+inline std::filesystem::path scene_path(const std::string& name) { return source_dir() / "scenes" / name; }
+inline std::filesystem::path malformed_dir() { return source_dir() / "tests/scenes/malformed"; }
+
+// A fresh folder under the system temporary directory, unique per test name.
+inline std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("shipsim_test_scenes_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout
+};
+
+// Runs "shipsim ARGS" (stderr discarded unless keep_stderr) and returns its exit code and stdout.
+inline CommandResult shipsim(const std::string& arguments, bool keep_stderr = false) {
+  const std::string command =
+      std::string("\"") + SHIPSIM_EXE + "\" " + arguments + (keep_stderr ? " 2>&1" : " 2>/dev/null");
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace scenes_test

@@ -1,0 +1,136 @@
+// The shipsim commands backed by the scenes library, through the built executable: exit codes, the output
+// folder of run (complete, atomic, reproducible from itself), check --json, sweep/merge/table.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes_test_support.hpp"
+
+namespace {
+
+using scenes_test::scene_path;
+using scenes_test::scratch;
+using scenes_test::shipsim;
+
+std::string q(const std::filesystem::path& path) { return "\"" + path.string() + "\""; }
+
+TEST(Check, ExitCodes) {
+  EXPECT_EQ(shipsim("check --quiet " + q(scene_path("demo.yaml"))).exit_code, 0);
+  EXPECT_EQ(shipsim("check --quiet " + q(scene_path("bank_collision.yaml"))).exit_code, 1);
+  EXPECT_EQ(shipsim("check --quiet " + q(scene_path("shallow_grounding.yaml"))).exit_code, 1);
+  EXPECT_EQ(shipsim("check --quiet " + q(scene_path("matsumura_delta0.yaml"))).exit_code, 1);  // limit line
+  EXPECT_EQ(shipsim("check " + q(scenes_test::malformed_dir() / "08_typo_key.yaml")).exit_code, 2);
+  EXPECT_EQ(shipsim("check /nonexistent/scene.yaml").exit_code, 2);
+  EXPECT_EQ(shipsim("check --bogus " + q(scene_path("demo.yaml"))).exit_code, 2);
+}
+
+TEST(Check, JsonReport) {
+  const auto result = shipsim("check --json " + q(scene_path("bank_collision.yaml")));
+  ASSERT_EQ(result.exit_code, 1);
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_FALSE(json["clear"].get<bool>());
+  EXPECT_TRUE(json["summary"]["collision"].get<bool>());
+  ASSERT_FALSE(json["events"].empty());
+  EXPECT_EQ(json["events"][0]["kind"], "collision");
+}
+
+// The output folder is complete, has no temporary files, and re-running its resolved scene reproduces it.
+TEST(Run, OutputFolderIsCompleteAndReproducible) {
+  const auto dir = scratch("run");
+  ASSERT_EQ(
+      shipsim("run --quiet " + q(scene_path("matsumura_delta0.yaml")) + " --out " + q(dir / "a")).exit_code,
+      0);
+  for (const char* name : {"timeseries.csv", "events.json", "summary.json", "scene.resolved.yaml"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "a" / name)) << name;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "a")) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+  }
+  const std::string csv = scenes_test::read_file(dir / "a/timeseries.csv");
+  EXPECT_EQ(csv.rfind("t_s,x_m,y_m,z_m,station_m,offset_m,offset_B,heading_deg,", 0), 0u);
+  const auto summary = nlohmann::json::parse(scenes_test::read_file(dir / "a/summary.json"));
+  EXPECT_EQ(summary["stop_reason"], "limit_line");
+
+  ASSERT_EQ(shipsim("run --quiet " + q(dir / "a/scene.resolved.yaml") + " --out " + q(dir / "b")).exit_code,
+            0);
+  EXPECT_EQ(scenes_test::read_file(dir / "b/timeseries.csv"), csv);
+  EXPECT_EQ(scenes_test::read_file(dir / "b/events.json"), scenes_test::read_file(dir / "a/events.json"));
+  auto again = nlohmann::json::parse(scenes_test::read_file(dir / "b/summary.json"));
+  again.erase("scene_file");
+  auto first = summary;
+  first.erase("scene_file");
+  EXPECT_EQ(again, first);
+}
+
+TEST(Run, ReferencedFilesTravelWithTheOutput) {
+  const auto dir = scratch("run_files");
+  std::filesystem::copy_file(scenes_test::source_dir() / "hydro/data/matsumura_derivatives.csv",
+                             dir / "d.csv");
+  scenes_test::write_file(
+      dir / "s.yaml",
+      "format: 1\nship:\n  hydro: {model: derivatives_csv, derivatives_file: d.csv}\n"
+      "initial: {offset_B: 0.4}\nrun: {engine: reference, time_step_s: 1, duration_s: 100}\n");
+  ASSERT_EQ(shipsim("run --quiet " + q(dir / "s.yaml") + " --out " + q(dir / "out")).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/inputs/d.csv"));
+  // The copy is what the resolved scene names, so the folder runs on its own after the original is gone.
+  std::filesystem::remove(dir / "d.csv");
+  EXPECT_EQ(
+      shipsim("run --quiet " + q(dir / "out/scene.resolved.yaml") + " --out " + q(dir / "again")).exit_code,
+      0);
+  EXPECT_EQ(scenes_test::read_file(dir / "again/timeseries.csv"),
+            scenes_test::read_file(dir / "out/timeseries.csv"));
+}
+
+TEST(Run, InvalidSceneOrMissingOutExitsTwo) {
+  EXPECT_EQ(shipsim("run " + q(scenes_test::malformed_dir() / "14_negative_length.yaml") + " --out /tmp/x")
+                .exit_code,
+            2);
+  EXPECT_EQ(shipsim("run " + q(scene_path("demo.yaml"))).exit_code, 2);
+}
+
+TEST(Validate, JsonListsEveryError) {
+  const auto result = shipsim("validate --json " + q(scene_path("demo.yaml")) + " " +
+                              q(scenes_test::malformed_dir() / "24_conflicting_alternatives.yaml"));
+  EXPECT_EQ(result.exit_code, 2);
+  const auto json = nlohmann::json::parse(result.output);
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_TRUE(json[0]["valid"].get<bool>());
+  EXPECT_FALSE(json[1]["valid"].get<bool>());
+  EXPECT_EQ(json[1]["errors"][0]["line"], 3);
+  EXPECT_EQ(json[1]["errors"][0]["key"], "canal.width_m");
+}
+
+TEST(SweepCommand, ShardsMergeAndTable) {
+  const auto dir = scratch("sweep_cli");
+  scenes_test::write_file(
+      dir / "nw.sweep.yaml",
+      "format: 1\nbase: " + scene_path("matsumura_bang_bang.yaml").string() +
+          "\naxes:\n  control.bang_bang.rudder_deg: [35]\n  canal.width_B: [4, 5]\n"
+          "  initial.offset_B: {from: 0.2, to: 1.2, step: 0.2}\n  run.engine: [reference]\n"
+          "where: \"initial.offset_B <= canal.width_B / 2 - 1.4 + 1e-9\"\n");
+  const std::string sweep = "sweep --quiet " + q(dir / "nw.sweep.yaml");
+  ASSERT_EQ(shipsim(sweep + " --out " + q(dir / "whole") + " --jobs 2").exit_code, 0);
+  ASSERT_EQ(shipsim(sweep + " --out " + q(dir / "s1") + " --shard 1/2").exit_code, 0);
+  ASSERT_EQ(shipsim(sweep + " --out " + q(dir / "s2") + " --shard 2/2 --jobs 1").exit_code, 0);
+  ASSERT_EQ(shipsim("merge --quiet --out " + q(dir / "merged") + " " + q(dir / "s1") + " " + q(dir / "s2"))
+                .exit_code,
+            0);
+  EXPECT_EQ(scenes_test::read_file(dir / "merged/results.csv"),
+            scenes_test::read_file(dir / "whole/results.csv"));
+  EXPECT_EQ(shipsim(sweep + " --out " + q(dir / "bad") + " --shard 3/2").exit_code, 2);
+  EXPECT_EQ(shipsim(sweep + " --out " + q(dir / "bad") + " --jobs zero").exit_code, 2);
+
+  const auto table = shipsim("table --quiet navigable-width " + q(dir / "whole"));
+  ASSERT_EQ(table.exit_code, 0);
+  EXPECT_NE(table.output.find("b/B   y/B   max sway (m)   x0/L   navigable width (B)   steering (%)"),
+            std::string::npos);
+  const std::string csv = scenes_test::read_file(dir / "whole/navigable_width.csv");
+  // b/B 4: offsets 0.2..0.6 (3 rows); b/B 5: 0.2..1.0 (5 rows) + header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  EXPECT_EQ(
+      csv.rfind("rudder_deg,depth_over_draft,width_B,offset_B,max_sway_m,x0_over_L,navigable_width_B,", 0),
+      0u);
+}
+
+}  // namespace

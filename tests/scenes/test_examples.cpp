@@ -1,0 +1,165 @@
+// Every example scene in scenes/ runs here (short where needed) and its summary is checked against the
+// number its paper or the corresponding engine test establishes.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hydro/units.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+#include "scenes/sweep.hpp"
+#include "scenes_test_support.hpp"
+
+namespace {
+
+using scenes_test::scene_path;
+
+constexpr double kL_m = 300, kB_m = 50;
+
+scenes::RunReport run(const std::string& file, const std::vector<scenes::Override>& overrides = {}) {
+  return scenes::run_scene(scenes::load_scene(scene_path(file), overrides));
+}
+
+std::vector<double> column(const scenes::TimeSeries& series, const std::string& name) {
+  const auto it = std::find(series.columns.begin(), series.columns.end(), name);
+  EXPECT_NE(it, series.columns.end()) << name;
+  if (it == series.columns.end()) return {};
+  const auto index = static_cast<std::size_t>(it - series.columns.begin());
+  std::vector<double> values;
+  for (const auto& row : series.rows) values.push_back(row[index]);
+  return values;
+}
+
+TEST(Examples, EverySceneAndSweepFileIsValid) {
+  std::size_t scene_count = 0, sweep_count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(scenes_test::source_dir() / "scenes")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml") continue;
+    if (name.find(".sweep.") != std::string::npos) {
+      EXPECT_NO_THROW(scenes::expand_sweep(scenes::load_sweep(entry.path()))) << name;
+      ++sweep_count;
+    } else {
+      EXPECT_NO_THROW(scenes::load_scene(entry.path())) << name;
+      ++scene_count;
+    }
+  }
+  EXPECT_GE(scene_count, 9u);
+  EXPECT_GE(sweep_count, 3u);
+}
+
+// Matsumura 3-3-1, delta = 0: the Bullet engine and the reference integrator end at the limit line at the
+// same station (test_engine's RudderFixedStart: within 0.2 L), between 2 and 12 L (the paper: 4-11 L).
+TEST(Examples, MatsumuraDeltaZeroAgreesWithTheReferenceAndThePaper) {
+  for (const char* offset : {"0.2", "0.6", "1.0"}) {
+    const auto bullet = run("matsumura_delta0.yaml", {{"initial.offset_B", offset, "test"}});
+    const auto reference = run("matsumura_delta0.yaml",
+                               {{"initial.offset_B", offset, "test"}, {"run.engine", "reference", "test"}});
+    EXPECT_EQ(bullet.summary.stop_reason, "limit_line") << offset;
+    EXPECT_EQ(reference.summary.stop_reason, "limit_line") << offset;
+    EXPECT_TRUE(bullet.summary.limit_line_crossed);
+    EXPECT_NEAR(bullet.summary.stop_station_m, reference.summary.stop_station_m, 0.2 * kL_m) << offset;
+    EXPECT_NEAR(bullet.summary.max_sway_m, reference.summary.max_sway_m, 0.02 * kB_m) << offset;
+    EXPECT_GT(bullet.summary.stop_station_m, 2 * kL_m);
+    EXPECT_LT(bullet.summary.stop_station_m, 12 * kL_m);
+  }
+}
+
+// Matsumura 3-3-2, counter-rudder: from y/B 0.8 the ship drifts toward the centre; from 1.2 to the near wall.
+TEST(Examples, CounterRudderDriftDirectionsOfThePaper) {
+  const auto inside = run("matsumura_counter_rudder.yaml");
+  EXPECT_LT(std::abs(inside.summary.stop_offset_m), 0.8 * kB_m - 0.02 * kB_m);
+  EXPECT_FALSE(inside.summary.limit_line_crossed);
+  const auto outside = run("matsumura_counter_rudder.yaml", {{"initial.offset_B", "1.2", "test"}});
+  EXPECT_EQ(outside.summary.stop_reason, "limit_line");
+  EXPECT_GT(outside.summary.stop_offset_m, 1.2 * kB_m);
+}
+
+// Matsumura 4-2/4-3: with delta_s = 35 deg the bang-bang rule holds the sway to about 0.6 B in b/B 4..8
+// canals (we require < 0.7 B), and the ship never reaches the limit line from y/B 0.6.
+TEST(Examples, BangBangThirtyFiveDegreesHoldsTheSwayToAboutSixTenthsB) {
+  const auto report = run("matsumura_bang_bang.yaml", {{"control.bang_bang.rudder_deg", "35", "test"}});
+  EXPECT_FALSE(report.summary.limit_line_crossed);
+  EXPECT_LT(report.summary.max_sway_m, 0.7 * kB_m);
+  EXPECT_GT(report.summary.max_sway_m, 0.3 * kB_m);  // the rule lets it wander B/2 before acting
+  EXPECT_GT(report.summary.steering_percent, 0);
+  EXPECT_EQ(report.summary.stop_reason, "max_distance");
+}
+
+// Motora 1958 eq. 18: psi(t) = K delta [t - T (1 - exp(-t/T))] for the Nomoto ship with an ideal rudder step.
+TEST(Examples, NomotoTurningFollowsTheClosedForm) {
+  const auto scene =
+      scenes::load_scene(scene_path("nomoto_turning.yaml"), {{"run.duration_s", "200", "test"}});
+  const auto report = scenes::run_scene(scene);
+  const double U = scene.config.initial.speed_m_s;
+  const double K = 1.110 * U / kL_m, T = 2.037 * kL_m / U;
+  const double delta = hydro::deg_to_rad(10);
+  const auto t = column(report.timeseries, "t_s");
+  const auto heading = column(report.timeseries, "heading_deg");
+  ASSERT_GT(t.size(), 150u);
+  for (std::size_t i = 0; i < t.size(); i += 25) {
+    const double expected_deg = hydro::rad_to_deg(K * delta * (t[i] - T * (1 - std::exp(-t[i] / T))));
+    // 1 % of the heading plus 0.05 deg: the engine's step is 0.05 s against T = 148 s.
+    EXPECT_NEAR(heading[i], expected_deg, 0.01 * std::abs(expected_deg) + 0.05) << "t = " << t[i];
+  }
+}
+
+// Nasu 1991 eq. 2-2: T_R = 2 pi kappa / sqrt(g GM) = 15.70 s undamped; damped by zeta 0.05 the period is
+// T_R / sqrt(1 - zeta^2) = 15.72 s and each cycle shrinks by exp(-2 pi zeta / sqrt(1 - zeta^2)) = 0.730.
+TEST(Examples, RollDecayPeriodAndDecrement) {
+  const auto report = run("roll_decay.yaml", {{"run.duration_s", "80", "test"}});
+  const auto t = column(report.timeseries, "t_s");
+  const auto roll = column(report.timeseries, "roll_deg");
+  std::vector<double> crossings, peaks;
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    if (roll[i - 1] < 0 && roll[i] >= 0) {
+      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-roll[i - 1]) / (roll[i] - roll[i - 1]));
+    }
+    if (roll[i] > roll[i - 1] && roll[i] >= roll[i + 1] && roll[i] > 0) peaks.push_back(roll[i]);
+  }
+  ASSERT_GE(crossings.size(), 3u);
+  const double period_s = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double zeta = 0.05;
+  const double expected_s = 2 * hydro::kPi * 17.5 / std::sqrt(9.81 * 5.0) / std::sqrt(1 - zeta * zeta);
+  EXPECT_NEAR(period_s, expected_s, 0.01 * expected_s);
+  ASSERT_GE(peaks.size(), 2u);
+  const double decrement = peaks[1] / peaks[0];
+  EXPECT_NEAR(decrement, std::exp(-2 * hydro::kPi * zeta / std::sqrt(1 - zeta * zeta)), 0.03);
+}
+
+// h/d 1.05 at 12 kn: the static UKC is 0.95 m and the ICORELS squat is larger, so the ship grounds.
+TEST(Examples, ShallowCanalGrounds) {
+  const auto report = run("shallow_grounding.yaml");
+  EXPECT_TRUE(report.summary.grounding);
+  EXPECT_EQ(report.summary.stop_reason, "grounding");
+  EXPECT_LT(report.summary.min_ukc_m, 0.95);
+  ASSERT_FALSE(report.events.empty());
+  EXPECT_EQ(report.events.front().kind, "grounding");
+}
+
+TEST(Examples, BankCollisionIsDetected) {
+  const auto report = run("bank_collision.yaml");
+  EXPECT_TRUE(report.summary.collision);
+  EXPECT_EQ(report.summary.stop_reason, "collision");
+  EXPECT_LT(report.summary.min_bank_clearance_m, 0.5 * kB_m);
+}
+
+// The LOS autopilot takes the ship through the trapezoidal canal's bend without touching a bank.
+TEST(Examples, TrapezoidalBendPassageIsClear) {
+  const auto report = run("trapezoidal_bend.yaml");
+  EXPECT_FALSE(report.summary.any_event());
+  EXPECT_EQ(report.summary.stop_reason, "canal_end");
+  EXPECT_GT(report.summary.min_bank_clearance_m, 5.0);
+  EXPECT_LT(report.summary.sway_band_m, 2 * kB_m);
+}
+
+TEST(Examples, DemoPassageIsClearAndHoldsTheTrack) {
+  const auto report = run("demo.yaml");
+  EXPECT_FALSE(report.summary.any_event());
+  EXPECT_EQ(report.summary.stop_reason, "max_distance");
+  // Starts 0.8 B off the axis; the limit line is 1.4 B: the sway stays inside it.
+  EXPECT_LT(report.summary.max_sway_m, 0.6 * kB_m);
+}
+
+}  // namespace
