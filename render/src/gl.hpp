@@ -28,7 +28,6 @@ struct GpuMesh {
   GLuint vbo = 0;
   GLuint ebo = 0;
   GLsizei index_count = 0;  // triangles: indices; lines: vertices
-  bool flat_shaded = false;
 
   void upload(const std::vector<Vertex>& vertices, const std::vector<GLuint>& indices, GLenum usage);
   void release();

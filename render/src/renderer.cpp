@@ -29,7 +29,9 @@ constexpr double kLineLift_m = 0.05;  // lines on the water are drawn this far a
 
 // ---- Shaders --------------------------------------------
 
-// Meshes: lit smooth (mode 0), lit flat from screen-space derivatives (mode 1), unlit (mode 2). Two-sided.
+// Meshes: lit (mode 0) or unlit (mode 2), two-sided. Lighting is per vertex (Gouraud): on llvmpipe the
+// fragment shader is the cost that scales with the image, so it only passes the colour on. Flat-shaded meshes
+// get one vertex per face corner on upload (expand_flat).
 constexpr const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -37,22 +39,6 @@ layout(location = 2) in vec4 a_colour;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
-out vec3 v_world;
-out vec3 v_normal;
-out vec4 v_colour;
-void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  v_world = world.xyz;
-  v_normal = u_normal_matrix * a_normal;
-  v_colour = a_colour;
-  gl_Position = u_view_proj * world;
-}
-)";
-
-constexpr const char* kMeshFragment = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
-in vec4 v_colour;
 uniform int u_mode;
 uniform vec3 u_sun;       // unit vector towards the sun (renderer frame)
 uniform vec3 u_eye;       // camera position (renderer frame)
@@ -60,20 +46,28 @@ uniform bool u_eye_at_infinity;
 uniform vec3 u_view_dir;  // orthographic: direction the camera looks
 uniform float u_specular;
 uniform float u_alpha_scale;
-out vec4 frag_colour;
+out vec4 v_colour;
 void main() {
-  if (u_mode == 2) { frag_colour = vec4(v_colour.rgb, v_colour.a * u_alpha_scale); return; }
-  vec3 n = (u_mode == 1) ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
-  vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - v_world);
+  vec4 world = u_model * vec4(a_position, 1.0);
+  gl_Position = u_view_proj * world;
+  if (u_mode == 2) { v_colour = vec4(a_colour.rgb, a_colour.a * u_alpha_scale); return; }
+  vec3 n = normalize(u_normal_matrix * a_normal);
+  vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - world.xyz);
   if (dot(n, to_eye) < 0.0) n = -n;
   float diffuse = max(dot(n, u_sun), 0.0);
   // A weak fill from the opposite side and below the horizon, so shaded sides keep their colour.
   float fill = max(dot(n, normalize(vec3(-u_sun.x, -u_sun.y, 0.35))), 0.0);
   vec3 h = normalize(u_sun + to_eye);
   float spec = u_specular * pow(max(dot(n, h), 0.0), 48.0);
-  vec3 c = v_colour.rgb * (0.34 + 0.56 * diffuse + 0.22 * fill) + vec3(spec);
-  frag_colour = vec4(min(c, vec3(1.0)), v_colour.a * u_alpha_scale);
+  vec3 c = a_colour.rgb * (0.34 + 0.56 * diffuse + 0.22 * fill) + vec3(spec);
+  v_colour = vec4(min(c, vec3(1.0)), a_colour.a * u_alpha_scale);
 }
+)";
+
+constexpr const char* kMeshFragment = R"(#version 330 core
+in vec4 v_colour;
+out vec4 frag_colour;
+void main() { frag_colour = v_colour; }
 )";
 
 // Lines of constant pixel width: each segment becomes a screen-space quad (clipped at the near side first).
@@ -128,7 +122,7 @@ out float v_height;
 void main() {
   vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
   v_height = 0.5 * (p.y + 1.0);
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);  // at the far plane: drawn last, it shades only the uncovered pixels
 }
 )";
 
@@ -232,6 +226,27 @@ void add_quad(std::vector<Vertex>& v, std::vector<GLuint>& idx, const Vector3d& 
   const auto base = static_cast<GLuint>(v.size());
   for (const Vector3d* p : {&a, &b, &c, &d}) v.push_back(make_vertex(*p, n, colour));
   for (GLuint k : {0u, 1u, 2u, 0u, 2u, 3u}) idx.push_back(base + k);
+}
+
+// Turns indexed triangles into one vertex per face corner, each with its face's normal (flat shading).
+void expand_flat(std::vector<Vertex>& v, std::vector<GLuint>& idx) {
+  std::vector<Vertex> out;
+  out.reserve(idx.size());
+  for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+    Vertex a = v[idx[t]], b = v[idx[t + 1]], c = v[idx[t + 2]];
+    const Eigen::Vector3f pa(a.position[0], a.position[1], a.position[2]);
+    const Eigen::Vector3f pb(b.position[0], b.position[1], b.position[2]);
+    const Eigen::Vector3f pc(c.position[0], c.position[1], c.position[2]);
+    Eigen::Vector3f n = (pb - pa).cross(pc - pa);
+    n = n.norm() > 0.0f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
+    for (Vertex* q : {&a, &b, &c}) {
+      q->normal[0] = n.x(), q->normal[1] = n.y(), q->normal[2] = n.z();
+      out.push_back(*q);
+    }
+  }
+  v = std::move(out);
+  idx.resize(v.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<GLuint>(i);
 }
 
 // An octahedron marker of radius r at c.
@@ -556,8 +571,8 @@ void Renderer::Impl::upload_run() {
     std::vector<GLuint> indices;
     indices.reserve(mesh.triangles.size() * 3);
     for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+    if (mesh.flat_shaded && mesh.normals.empty()) expand_flat(vertices, indices);
     out.upload(vertices, indices, GL_STATIC_DRAW);
-    out.flat_shaded = mesh.flat_shaded;
   };
 
   // Static meshes, and the extent of the canal (the land plane surrounds it).
@@ -765,7 +780,7 @@ void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Camera& cam, const Mat
   glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_view_proj"), 1, GL_FALSE, vp.data());
   glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, mf.data());
   glUniformMatrix3fv(glGetUniformLocation(mesh_program, "u_normal_matrix"), 1, GL_FALSE, nm.data());
-  glUniform1i(glGetUniformLocation(mesh_program, "u_mode"), mesh.flat_shaded && mode == 0 ? 1 : mode);
+  glUniform1i(glGetUniformLocation(mesh_program, "u_mode"), mode);
   const Eigen::Vector3f sun = Vector3d(0.35, 0.45, -0.82).normalized().cast<float>();
   glUniform3fv(glGetUniformLocation(mesh_program, "u_sun"), 1, sun.data());
   const Eigen::Vector3f eye = (cam.eye - origin_m).cast<float>();
@@ -815,20 +830,10 @@ static std::size_t track_points(const RunHistory& run, const FrameState& frame) 
 
 void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
   const double L = ship_length();
-  // Sky gradient behind everything.
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(sky_program);
-  glUniform3f(glGetUniformLocation(sky_program, "u_top"), kSkyTop.r, kSkyTop.g, kSkyTop.b);
-  glUniform3f(glGetUniformLocation(sky_program, "u_bottom"), kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b);
-  glBindVertexArray(empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-
-  // Opaque: land, canal, hull, markers.
+  // Opaque, front to back (llvmpipe rejects hidden fragments early): hull, canal, land.
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   const Matrix4d identity = Matrix4d::Identity();
-  draw_mesh(land, cam, identity, 0, 0.0f);
-  for (const GpuMesh& g : static_meshes) draw_mesh(g, cam, identity, 0, 0.05f);
   if (settings.draw_hull) {
     Matrix4d model = Matrix4d::Identity();
     model.block<3, 3>(0, 0) = rotation_EB(frame.pose);
@@ -837,6 +842,18 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
     draw_mesh(hull, cam, model, 0, 0.25f);
     glDisable(GL_CULL_FACE);
   }
+  for (const GpuMesh& g : static_meshes) draw_mesh(g, cam, identity, 0, 0.05f);
+  draw_mesh(land, cam, identity, 0, 0.0f);
+
+  // Sky gradient on the far plane, where nothing was drawn.
+  glDepthMask(GL_FALSE);
+  glUseProgram(sky_program);
+  glUniform3f(glGetUniformLocation(sky_program, "u_top"), kSkyTop.r, kSkyTop.g, kSkyTop.b);
+  glUniform3f(glGetUniformLocation(sky_program, "u_bottom"), kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b);
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+
   std::vector<Vertex> v;
   std::vector<GLuint> idx;
   if (settings.draw_markers) {
@@ -849,9 +866,9 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
           r, marker_colour(e.kind));
     }
     if (!idx.empty()) {
+      expand_flat(v, idx);
       dynamic.upload(v, idx, GL_STREAM_DRAW);
-      dynamic.flat_shaded = true;
-      draw_mesh(dynamic, cam, identity, 1, 0.1f);
+      draw_mesh(dynamic, cam, identity, 0, 0.1f);
     }
   }
 
@@ -887,9 +904,9 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
     }
     if (!idx.empty()) {
       glDisable(GL_DEPTH_TEST);
+      expand_flat(v, idx);
       dynamic.upload(v, idx, GL_STREAM_DRAW);
-      dynamic.flat_shaded = true;
-      draw_mesh(dynamic, cam, identity, 1, 0.1f);
+      draw_mesh(dynamic, cam, identity, 0, 0.1f);
       glEnable(GL_DEPTH_TEST);
     }
   }
@@ -915,7 +932,6 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
            Vector3d(x_back, y_hi, z_deep) - origin_m, Vector3d(x_back, y_lo, z_deep) - origin_m, n,
            kDeepWater);
   dynamic.upload(v, idx, GL_STREAM_DRAW);
-  dynamic.flat_shaded = false;
   draw_mesh(dynamic, cam, identity, 2, 0.0f);
 
   // The hull, seen from astern.
