@@ -13,6 +13,14 @@
 // re-applied in the callback. Bullet's own damping and sleeping are switched off. Contacts with banks and bed
 // are Bullet's.
 //
+// Integration. Bullet's semi-implicit Euler is a leapfrog: after a substep the position is at t_n and the
+// velocity at t_n - h/2. The force model therefore sees the velocity advanced by half a substep of the last
+// applied acceleration, the first substep applies half a kick (the leapfrog start), and an ideal rudder that
+// jumps at a step boundary acts with the mean of its two angles over the kick that straddles the jump. That
+// makes the engine second order in the substep for the sway-yaw model: the six Matsumura starts match the RK4
+// reference to 1e-4 m over 4 L, and a 20 km passage to 2e-4 m. Recorded velocities are those of the
+// position's time.
+//
 // Determinism: fixed steps, no wall clock, no randomness: the same ScenarioConfig on the same build gives
 // bit-identical results.
 
