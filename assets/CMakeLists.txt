@@ -5,6 +5,7 @@ add_library(assets
   src/hydrostatics.cpp
   src/hull_generator.cpp
   src/mesh_io.cpp
+  src/hull_asset.cpp
 )
 target_include_directories(assets PUBLIC include)
 target_link_libraries(assets PUBLIC hydro Eigen3::Eigen PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)

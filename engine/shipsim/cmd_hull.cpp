@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
 #include "assets/hydrostatics.hpp"
 #include "assets/mesh_checks.hpp"
@@ -130,33 +131,24 @@ int check_file(const Args& args) {
   if (const auto limit = args.positive("max-triangles"))
     options.max_triangles = static_cast<std::size_t>(*limit);
 
-  assets::ImportedMesh imported;
+  const double length_m = args.required_positive("L"), breadth_m = args.required_positive("B");
+  const assets::StatedParticulars stated{length_m,
+                                         breadth_m,
+                                         draft_m,
+                                         args.positive("Cb").value_or(0.0),
+                                         args.positive("Cw").value_or(0.0),
+                                         args.positive("Cm").value_or(0.0)};
+  assets::HullAsset asset;
   try {
-    imported = assets::import_mesh(path, options);
+    asset = assets::load_hull_asset(path, options, stated, args.positive("D").value_or(0.0));
   } catch (const assets::MeshFileError& e) {
     throw UsageError(e.what());
   }
-  const double length_m = args.required_positive("L"), breadth_m = args.required_positive("B");
-  const double depth_m = args.positive("D").value_or(0.0);
-  std::vector<std::string> warnings =
-      assets::check_imported_extents(imported, {length_m, breadth_m, depth_m, draft_m});
-  const auto topology = assets::check_topology(imported.mesh_H);
-  if (!topology.sound()) warnings.push_back("mesh topology: " + topology.message);
-  std::optional<assets::Hydrostatics> h;
-  assets::FormCoefficients c;
-  try {
-    h = assets::compute_hydrostatics(imported.mesh_H, 0.0, 0.0);
-    c = assets::form_coefficients(*h, length_m, breadth_m, draft_m);
-    assets::StatedParticulars stated{length_m,
-                                     breadth_m,
-                                     draft_m,
-                                     args.positive("Cb").value_or(0.0),
-                                     args.positive("Cw").value_or(0.0),
-                                     args.positive("Cm").value_or(0.0)};
-    for (auto& w : assets::compare_hydrostatics(*h, stated)) warnings.push_back(std::move(w));
-  } catch (const std::invalid_argument& e) {
-    warnings.push_back(std::string("hydrostatics: ") + e.what());
-  }
+  const auto& imported = asset.imported;
+  const auto& topology = asset.topology;
+  const auto& h = asset.hydrostatics;
+  const auto& c = asset.coefficients;
+  const auto& warnings = asset.warnings;
   if (args.flag("json")) {
     nlohmann::json out = {{"file", path.string()},
                           {"vertices", imported.mesh_H.vertex_count()},

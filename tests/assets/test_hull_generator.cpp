@@ -48,6 +48,32 @@ TEST(HullGenerator, CalibratedNasuFormReproducesTheCoefficientsAtTheDraft) {
   }
 }
 
+TEST(HullGenerator, KbAndBmAgreeWithTheFormsOwnIntegrals) {
+  // Independent of the mesh: integrate the form's half-breadth y(x, h) directly (x by the midpoint rule on
+  // 20000 strips, h by Simpson's rule, exact for the trapezoid's linear y in h):
+  //   V = int int 2 y dh dx,  KB = int int 2 y h dh dx / V,  I_T = int (2/3) y(x, d)^3 dx.
+  // The 120-station mesh under-fills the convex lines slightly: agreement within 0.3 %.
+  for (const auto& [name, p] : cases()) {
+    const auto hull = assets::generate_hull(p);
+    const auto h = assets::compute_hydrostatics(hull.mesh_H);
+    const int strips = 20000;
+    double volume = 0, moment = 0, inertia = 0;
+    for (int i = 0; i < strips; ++i) {
+      const double x = -0.5 * p.length_pp_m + (i + 0.5) * p.length_pp_m / strips;
+      const double dx = p.length_pp_m / strips;
+      const double y0 = hull.form.half_breadth(x, 0.0), ym = hull.form.half_breadth(x, 0.5 * p.draft_m),
+                   y1 = hull.form.half_breadth(x, p.draft_m);
+      volume += dx * 2 * p.draft_m / 6 * (y0 + 4 * ym + y1);
+      moment += dx * 2 * p.draft_m / 6 * (0 + 4 * ym * 0.5 * p.draft_m + y1 * p.draft_m);
+      inertia += dx * 2.0 / 3.0 * y1 * y1 * y1;
+    }
+    std::printf("%-14s KB %.4f (form %.4f) m, BM %.4f (form %.4f) m\n", name, h.kb_m, moment / volume,
+                h.bm_transverse_m, inertia / volume);
+    EXPECT_NEAR(h.kb_m / (moment / volume), 1.0, 3e-3) << name;
+    EXPECT_NEAR(h.bm_transverse_m / (inertia / volume), 1.0, 3e-3) << name;
+  }
+}
+
 TEST(HullGenerator, MeshIsWatertightWithOutwardNormalsAndSpansTheParticulars) {
   for (const auto& [name, p] : cases()) {
     assets::HullMeshOptions options;

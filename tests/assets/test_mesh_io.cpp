@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
 #include "assets/hydrostatics.hpp"
 #include "assets/mesh_checks.hpp"
@@ -245,6 +246,24 @@ TEST(MeshIo, SampleAssetsLoadSoundAndMatchTheirParticulars) {
     EXPECT_NEAR(c.block / p.block_coefficient, 1.0, 0.01) << file;
     EXPECT_NEAR(c.waterplane / p.waterplane_coefficient, 1.0, 0.01) << file;
   }
+}
+
+TEST(MeshIo, HullAssetLoadChecksEverythingAgainstTheStatedParticulars) {
+  const fs::path tanker = fs::path(SHIPSIM_ASSETS_DIR) / "samples" / "tanker_matsumura.glb";
+  const auto p = assets::preset_particulars("tanker");
+  assets::ImportOptions options;
+  options.frame = assets::AssetFrame::gltf();
+  assets::StatedParticulars stated{
+      p.length_pp_m,        p.breadth_m, p.draft_m, p.block_coefficient, p.waterplane_coefficient,
+      p.midship_coefficient};
+  const auto good = assets::load_hull_asset(tanker, options, stated, p.depth_m);
+  EXPECT_TRUE(good.warnings.empty()) << good.warnings.front();
+  ASSERT_TRUE(good.hydrostatics.has_value());
+  stated.block_coefficient = 0.75;  // the scene says 0.75, the mesh has 0.82
+  const auto bad = assets::load_hull_asset(tanker, options, stated, p.depth_m);
+  ASSERT_EQ(bad.warnings.size(), 1u);
+  EXPECT_NE(bad.warnings[0].find("C_b from the mesh 0.8198"), std::string::npos) << bad.warnings[0];
+  EXPECT_NE(bad.warnings[0].find("tanker_matsumura.glb"), std::string::npos) << bad.warnings[0];
 }
 
 }  // namespace
