@@ -74,8 +74,14 @@ void blend_pixel(Image& image, int x, int y, const Rgba& colour, float alpha) {
 void fill_rect(Image& image, int x, int y, int width, int height, const Rgba& colour) {
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 = std::min(x + width, image.width), y1 = std::min(y + height, image.height);
+  // Integer blend, 8-bit alpha: the HUD panel covers tens of thousands of pixels per frame.
+  const int a = std::clamp(static_cast<int>(std::lround(colour.a * 255.0f)), 0, 255);
+  const int src[3] = {to_byte(colour.r) * a, to_byte(colour.g) * a, to_byte(colour.b) * a};
   for (int yy = y0; yy < y1; ++yy) {
-    for (int xx = x0; xx < x1; ++xx) blend_pixel(image, xx, yy, colour, colour.a);
+    std::uint8_t* p = image.pixel(x0, yy);
+    for (int xx = x0; xx < x1; ++xx, p += 3) {
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>((p[c] * (255 - a) + src[c] + 127) / 255);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 //   SHIPSIM_UPDATE_GOLDEN=1 build/tests/render/test_render --gtest_filter='Golden*'
 // and inspect and commit the new PNGs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -68,7 +69,9 @@ Image draw(const RenderSettings& s, const FrameState& f) {
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("shipsim_test_render_" + name);
+  // The process id keeps concurrent runs (two build folders, ctest -j) apart.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("shipsim_test_render_" + name + "_" + std::to_string(static_cast<long>(getpid())));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
