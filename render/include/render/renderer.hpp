@@ -7,7 +7,9 @@
 //   renderer.set_run(history);                // uploads the canal and hull once
 //   render::Image image = renderer.render(frame_state);
 //
-// Output is deterministic: the same settings, run and frame give byte-identical images on one machine.
+// Output is deterministic: the same settings, run and frame give byte-identical images on one machine, with
+// any LP_NUM_THREADS (llvmpipe's tiles are independent; checked with 1 and 8 threads), so it is left unset.
+// Lighting is per vertex; the HUD and labels are drawn with FreeType on the read-back image.
 
 #include <limits>
 #include <memory>
@@ -62,11 +64,13 @@ struct RenderSettings {
   bool draw_hud = true;
   bool draw_hull = true;
   bool draw_water = true;
-  bool draw_lines = true;            // centreline, limit lines, track
-  bool draw_markers = true;          // event markers
-  bool draw_forces = true;           // force arrows
-  bool cull_hull_back_faces = true;  // the hull is closed and wound outward (halves its raster work)
-  // Multisample anti-aliasing samples (0: off). 4 looks better but costs about 2.4x per frame on llvmpipe
+  bool draw_lines = true;    // centreline, limit lines, track
+  bool draw_markers = true;  // event markers
+  bool draw_forces = true;   // force arrows
+  // The hull is closed and wound outward: its back faces are skipped (llvmpipe's two-sided hull pass is
+  // several times slower; bench_render). Turn off for an open or inward-wound hull mesh.
+  bool cull_hull_back_faces = true;
+  // Multisample anti-aliasing samples (0: off). 4 looks better but costs about 4x per frame on llvmpipe
   // (bench_render); deterministic either way.
   int msaa_samples = 0;
   // Force arrows: metres of arrow per newton; 0: per frame, the largest arrow is 0.4 L long.
