@@ -106,9 +106,10 @@ double wrap(double angle_rad) { return std::remainder(angle_rad, 2 * hydro::kPi)
 // The body's kinematics in the manoeuvring axes (heading-rotated horizontal frame).
 struct Kinematics {
   btVector3 position_m;
-  btMatrix3x3 basis;  // body to earth
-  double roll_rad = 0;
+  btMatrix3x3 basis;                      // body to earth
+  double sin_roll = 0;                    // sin(phi) = R[2][1] / cos(theta)
   double sin_pitch = 0;                   // sin(theta) = -R[2][0]
+  double roll_rad = 0;                    // only when kinematics(..., all_angles = true)
   double pitch_rad = 0, heading_rad = 0;  // only when kinematics(..., all_angles = true)
   double cos_psi = 1, sin_psi = 0;
   double u = 0, v = 0, w = 0;  // m/s
@@ -126,13 +127,14 @@ Kinematics kinematics(const btRigidBody& body, const btVector3& velocity, const 
   k.basis = transform.getBasis();
   // ZYX Euler angles: R = Rz(psi) Ry(theta) Rx(phi).
   const btMatrix3x3& R = k.basis;
+  const double horizontal = std::sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);  // cos(theta)
   k.sin_pitch = std::clamp(-R[2][0], -1.0, 1.0);
-  k.roll_rad = std::atan2(R[2][1], R[2][2]);
+  k.sin_roll = std::clamp(R[2][1] / horizontal, -1.0, 1.0);
   if (all_angles) {
+    k.roll_rad = std::atan2(R[2][1], R[2][2]);
     k.heading_rad = std::atan2(R[1][0], R[0][0]);
     k.pitch_rad = std::asin(k.sin_pitch);
   }
-  const double horizontal = std::sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);  // cos(theta)
   k.cos_psi = R[0][0] / horizontal;
   k.sin_psi = R[1][0] / horizontal;
   k.u = k.cos_psi * velocity.x() + k.sin_psi * velocity.y();
@@ -525,12 +527,15 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, b
 
   // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; MODELS.md section 3).
   if (sc.roll.enabled) {
-    out.roll_restoring.mx_N_m = model.roll().moment_N_m(k.roll_rad, k.p);
+    // -M g GM sin(phi) (hydro::RollModel's restoring, from sin(phi) directly) plus its damping.
+    const hydro::RollParameters& roll = model.roll().parameters();
+    out.roll_restoring.mx_N_m =
+        -roll.mass_kg * hydro::kGravity_m_s2 * roll.gm_m * k.sin_roll + model.roll().damping_moment_N_m(k.p);
     const double external = out.hull.mx_N_m + out.wall.mx_N_m + out.rudder.mx_N_m;
     out.p_dot = (out.roll_restoring.mx_N_m + external) / model.roll().inertia_kg_m2();
   } else {
     const double h = substep_s;
-    out.p_dot = -(k.roll_rad + k.p * h) / (h * h);
+    out.p_dot = -(std::asin(k.sin_roll) + k.p * h) / (h * h);
   }
   return out;
 }
@@ -562,7 +567,7 @@ void Simulation::Impl::pre_tick() {
     }
     if (!config.ship.roll.enabled) {
       const double p_raw = k.cos_psi * omega.x() + k.sin_psi * omega.y();
-      out.p_dot = -(k.roll_rad + p_raw * h) / (h * h);
+      out.p_dot = -(std::asin(k.sin_roll) + p_raw * h) / (h * h);
     }
   }
 
