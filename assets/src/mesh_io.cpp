@@ -130,6 +130,12 @@ Eigen::Vector3d axis_vector(Axis axis) {
   return Eigen::Vector3d::Zero();
 }
 
+AssetFrame::Origin parse_origin(const std::string& text) {
+  if (text == "as-authored") return AssetFrame::Origin::kAsAuthored;
+  if (text == "bbox") return AssetFrame::Origin::kBoundingBox;
+  throw std::invalid_argument("origin '" + text + "' is not one of as-authored, bbox");
+}
+
 Eigen::Matrix3d asset_to_hull_rotation(const AssetFrame& frame) {
   const Eigen::Vector3d forward = axis_vector(frame.forward);
   const Eigen::Vector3d down = -axis_vector(frame.up);

@@ -121,12 +121,12 @@ int check_file(const Args& args) {
   if (const auto scale = args.positive("scale")) options.frame.metres_per_unit = *scale;
   const double draft_m = args.required_positive("d");
   if (const auto origin = args.text("origin")) {
-    if (*origin == "bbox") {
-      options.frame.origin = assets::AssetFrame::Origin::kBoundingBox;
-      options.frame.draft_m = draft_m;
-    } else if (*origin != "as-authored") {
-      throw UsageError("option --origin expects as-authored or bbox, got '" + *origin + "'");
+    try {
+      options.frame.origin = assets::parse_origin(*origin);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("option --origin: ") + e.what());
     }
+    options.frame.draft_m = draft_m;
   }
   if (const auto limit = args.positive("max-triangles"))
     options.max_triangles = static_cast<std::size_t>(*limit);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
@@ -125,6 +126,26 @@ TEST(MeshIo, AssetFrameMapsAxesUnitsAndOrigin) {
   EXPECT_TRUE(
       assets::check_imported_extents(back, {p.length_pp_m, p.breadth_m, p.depth_m, p.draft_m}).empty());
   fs::remove_all(dir);
+}
+
+TEST(MeshIo, FrameSpellingsParseAndBadOnesAreNamed) {
+  EXPECT_EQ(assets::parse_axis("+Y"), assets::Axis::kPosY);
+  EXPECT_EQ(assets::parse_axis("-z"), assets::Axis::kNegZ);
+  EXPECT_EQ(assets::parse_origin("bbox"), assets::AssetFrame::Origin::kBoundingBox);
+  EXPECT_THROW(assets::parse_axis("up"), std::invalid_argument);
+  EXPECT_THROW(assets::parse_origin("centre"), std::invalid_argument);
+  assets::AssetFrame bent;
+  bent.up = assets::Axis::kPosX;  // parallel to forward
+  EXPECT_THROW(assets::asset_to_hull_rotation(bent), std::invalid_argument);
+  // The rotation is proper (det +1) for every perpendicular pair, so windings and volumes survive the map.
+  for (int u = 0; u < 6; ++u)
+    for (int f = 0; f < 6; ++f) {
+      assets::AssetFrame frame;
+      frame.up = static_cast<assets::Axis>(u);
+      frame.forward = static_cast<assets::Axis>(f);
+      if (u / 2 == f / 2) continue;
+      EXPECT_NEAR(assets::asset_to_hull_rotation(frame).determinant(), 1.0, 1e-12);
+    }
 }
 
 TEST(MeshIo, WrongAxesAreCaughtAndTheFittingAxisNamed) {

@@ -57,6 +57,10 @@ struct AssetFrame {
   }
 };
 
+// "as-authored" | "bbox" (scene key / CLI spelling of AssetFrame::Origin); throws std::invalid_argument
+// naming the accepted values.
+AssetFrame::Origin parse_origin(const std::string& text);
+
 // Rotation R (asset -> hull axes) of a frame; throws std::invalid_argument when up and forward are not
 // perpendicular.
 Eigen::Matrix3d asset_to_hull_rotation(const AssetFrame& frame);
