@@ -18,6 +18,7 @@
 #include "assets/mesh_checks.hpp"
 #include "assets/mesh_io.hpp"
 #include "command.hpp"
+#include "hydro/units.hpp"
 
 namespace shipsim {
 namespace {
@@ -66,7 +67,7 @@ const char* const kUsage =
 nlohmann::json hydrostatics_json(const assets::Hydrostatics& h, const assets::FormCoefficients& c) {
   return {{"draft_m", h.draft_m},
           {"volume_m3", h.volume_m3},
-          {"displacement_t", h.volume_m3 * 1.025},
+          {"displacement_t", h.volume_m3 * hydro::kSeaWaterDensity_kg_m3 / 1000.0},  // sea water
           {"waterplane_area_m2", h.waterplane_area_m2},
           {"midship_section_area_m2", h.section_area_m2},
           {"waterline_length_m", h.waterline_length_m},
@@ -194,8 +195,8 @@ int run_hull(const std::vector<std::string>& raw) {
   }
   if (const auto n = args.number("resolution")) {
     if (*n < 8 || *n > 5000 || *n != static_cast<int>(*n))
-      throw UsageError("option --resolution expects a whole number of stations in [8, 5000], got " +
-                       std::to_string(*n));
+      throw UsageError("option --resolution expects a whole number of stations in [8, 5000], got '" +
+                       *args.text("resolution") + "'");
     options.stations = static_cast<int>(*n);
     options.levels_below_waterline = std::max(2, options.stations / 30);
     options.levels_above_waterline = std::max(1, options.stations / 60);
