@@ -6,6 +6,7 @@ add_executable(test_engine
   test_simulation.cpp
   test_ship_physics.cpp
   test_events.cpp
+  test_ship_model.cpp
   test_hull_shape.cpp
 )
 target_link_libraries(test_engine PRIVATE engine PkgConfig::BULLET GTest::gtest_main)
