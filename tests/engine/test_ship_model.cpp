@@ -92,3 +92,29 @@ TEST(WallEffect, WidthAndDepthCorrectionsAtTheLocalCanal) {
 }
 
 }  // namespace
+
+namespace {
+
+// A trapezoidal canal (banks 1:2, 300 m at the waterline): the wall effect uses the width at half draft,
+// b = 300 - 2 * 2 * d/2 = 262 m, as the effective width of the section the hull sees.
+TEST(WallEffect, TrapezoidUsesTheWidthAtHalfDraft) {
+  engine::ScenarioConfig config = engine_test::matsumura_scenario(0.6);
+  config.canal.width_m = 300;
+  config.canal.bank_slope = 2.0;
+  config.canal.depth_m = 40;
+  config.run.duration_s = 30;
+  engine::Simulation simulation(config);
+  const engine::RunResult& result = simulation.run();
+  hydro::WallEffectSettings settings;
+  settings.length_m = engine_test::kL_m;
+  settings.beam_m = engine_test::kB_m;
+  settings.draft_m = engine_test::kd_m;
+  settings.width_over_beam = (300 - 2 * 2.0 * 0.5 * engine_test::kd_m) / engine_test::kB_m;
+  settings.depth_over_draft = 40 / engine_test::kd_m;
+  const hydro::WallEffect wall(settings);
+  const engine::Sample& sample = result.samples.back();
+  const hydro::WallForce expected = wall.evaluate(sample.offset_m, 0.0, config.initial.speed_m_s);
+  EXPECT_NEAR(sample.wall.fy_N, expected.sway_force_N, 1e-9 * std::abs(expected.sway_force_N));
+}
+
+}  // namespace
