@@ -101,6 +101,59 @@ TEST(MeshIo, AsciiStlWithZeroFacetNormalsImportsByItsWinding) {
   fs::remove_all(dir);
 }
 
+// Standard base64 of bytes (for a glTF data URI).
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t chunk = static_cast<std::uint8_t>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) chunk |= static_cast<std::uint8_t>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) chunk |= static_cast<std::uint8_t>(bytes[i + 2]);
+    out += table[(chunk >> 18) & 63];
+    out += table[(chunk >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(chunk >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[chunk & 63] : '=';
+  }
+  return out;
+}
+
+TEST(MeshIo, TextGltfWithAnEmbeddedBufferImports) {
+  // A 4 x 2 x 1 m box as a .gltf with its buffer in a data URI (glTF's +y up, +z forward).
+  const auto dir = temp_dir("gltf");
+  const auto box = assets::box_mesh({4.0, 2.0, 1.0, 0.0, 0.0, 0.5});
+  const Eigen::Matrix3d to_asset = assets::asset_to_hull_rotation(assets::AssetFrame::gltf()).transpose();
+  std::string buffer;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+  for (const auto& v : box.vertices_m) {
+    const Eigen::Vector3f a = (to_asset * v).cast<float>();
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(a);
+    buffer.append(reinterpret_cast<const char*>(a.data()), 12);
+  }
+  for (const auto& t : box.triangles)
+    for (const auto i : t) buffer.append(reinterpret_cast<const char*>(&i), 4);
+  std::ostringstream json;
+  json << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+       << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+       << R"("buffers":[{"byteLength":)" << buffer.size()
+       << R"(,"uri":"data:application/octet-stream;base64,)" << base64(buffer) << R"("}],)"
+       << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":96},)"
+       << R"({"buffer":0,"byteOffset":96,"byteLength":144}],)"
+       << R"("accessors":[{"bufferView":0,"componentType":5126,"count":8,"type":"VEC3","min":[)" << lo.x()
+       << "," << lo.y() << "," << lo.z() << "],\"max\":[" << hi.x() << "," << hi.y() << "," << hi.z() << "]},"
+       << R"({"bufferView":1,"componentType":5125,"count":36,"type":"SCALAR"}]})";
+  write_text(dir / "box.gltf", json.str());
+  EXPECT_EQ(assets::declared_triangle_count(dir / "box.gltf"), 12);
+  assets::ImportOptions options;
+  options.frame = assets::AssetFrame::gltf();
+  const auto back = assets::import_mesh(dir / "box.gltf", options);
+  const auto topology = assets::check_topology(back.mesh_H);
+  EXPECT_TRUE(topology.sound()) << topology.message;
+  EXPECT_NEAR(topology.signed_volume_m3, 8.0, 1e-5);
+  EXPECT_NEAR(assets::bounds(back.mesh_H).extent_m().x(), 4.0, 1e-6);  // L along the hull's x
+  fs::remove_all(dir);
+}
+
 TEST(MeshIo, AssetFrameMapsAxesUnitsAndOrigin) {
   // A hull written y-up, z-forward in millimetres, origin at the aft end of the keel; declared so, with the
   // bounding-box origin, it comes back in the hull frame.
