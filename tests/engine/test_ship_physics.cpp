@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine_test_support.hpp"
 #include "hydro/kappa.hpp"
@@ -44,6 +45,8 @@ TEST(NomotoMode, StepResponseGivesKDeltaAndT) {
       break;
     }
   }
+  std::printf("Nomoto: steady r %.6g rad/s (K delta %.6g), 63 %% rise %.3f s (T %.1f s)\n",
+              result.samples.back().r_rad_s, steady, rise_s, T_s);
   EXPECT_NEAR(rise_s, T_s, 0.02 * T_s);
   // Sway from the pivot point: v = -l_p r in the steady turn (Motora eqs. 5-10).
   const double l_p = config.ship.hydro.pivot_point_forward_of_G_over_L * config.ship.L_m;
@@ -122,6 +125,8 @@ TEST(Roll, SteadyTurnHeelMatchesTheTextbookFormula) {
   const double tan_phi = V * V * (ship.KG_m - 0.5 * ship.d_m) / (hydro::kGravity_m_s2 * R * ship.GM_m);
   const double expected_rad = -std::atan(tan_phi);
   RecordProperty("heel_ratio", std::to_string(s.roll_rad / expected_rad));
+  std::printf("steady turn: R %.1f m, heel %.4f deg, textbook %.4f deg (ratio %.3f)\n", R,
+              hydro::rad_to_deg(s.roll_rad), hydro::rad_to_deg(expected_rad), s.roll_rad / expected_rad);
   EXPECT_LT(s.roll_rad, 0) << "outward heel";
   EXPECT_NEAR(s.roll_rad, expected_rad, 0.15 * std::abs(expected_rad));
   // And the turn itself is Nomoto's K delta of the derivative set within 2 % (the second-order model's steady
@@ -149,6 +154,8 @@ TEST(Heave, ReleasedHalfAMetreHighSettlesAtItsDraft) {
     max_overshoot_m = std::max(max_overshoot_m, s.z_m - static_z);
   const double zeta = config.ship.vertical.heave_damping_ratio;
   const double expected = 0.5 * std::exp(-zeta * hydro::kPi / std::sqrt(1 - zeta * zeta));
+  std::printf("heave: final keel depth %.5f m (draft %.1f), overshoot %.5f m (expected %.5f)\n",
+              result.samples.back().z_m + config.ship.KG_m, kd_m, max_overshoot_m, expected);
   EXPECT_NEAR(max_overshoot_m, expected, 0.05 * expected);
 }
 
