@@ -9,6 +9,7 @@ add_executable(shipsim
   cmd_sweep.cpp
   cmd_merge.cpp
   cmd_table.cpp
+  cmd_trial.cpp
   cmd_indices.cpp
   cmd_kappa.cpp
   cmd_hull.cpp

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "scenes_test_support.hpp"
 
 namespace {
@@ -131,6 +133,48 @@ TEST(SweepCommand, ShardsMergeAndTable) {
   EXPECT_EQ(
       csv.rfind("rudder_deg,depth_over_draft,width_B,offset_B,max_sway_m,x0_over_L,navigable_width_B,", 0),
       0u);
+}
+
+}  // namespace
+
+namespace {
+
+// The Nomoto ship (K' 1.110, T' 2.037, ideal rudder): the first zigzag reversal comes when
+// psi(t) = K delta [t - T (1 - exp(-t/T))] (Motora eq. 18) reaches the check angle; the turning circle's
+// tactical diameter is near the steady diameter 2 V / (K delta) = 2 L / (K' delta).
+TEST(Trial, NomotoShipAgainstTheClosedForm) {
+  const auto zigzag = shipsim("trial zigzag --quiet " + q(scene_path("nomoto_turning.yaml")));
+  ASSERT_EQ(zigzag.exit_code, 0) << zigzag.output;
+  const auto z = nlohmann::json::parse(zigzag.output);
+  const double V = 8 * 1852.0 / 3600.0, L = 300;
+  const double K = 1.110 * V / L, T = 2.037 * L / V;
+  for (const char* test : {"10/10", "20/20"}) {
+    const double angle = z["zigzag"][test]["check_angle_deg"].get<double>();
+    double t = 0;
+    while (K * angle * (t - T * (1 - std::exp(-t / T))) < angle) t += 0.001;
+    const double reversal = z["zigzag"][test]["reversal_times_s"][0].get<double>();
+    EXPECT_NEAR(reversal, t, 0.01 * t + 0.1) << test;  // one 0.1 s step plus 1 %
+  }
+  EXPECT_TRUE(z["pass"].is_boolean());
+
+  const auto turning = shipsim("trial turning --quiet " + q(scene_path("nomoto_turning.yaml")));
+  ASSERT_EQ(turning.exit_code, 0);
+  const auto j = nlohmann::json::parse(turning.output);
+  const double steady_diameter_m = 2 * L / (1.110 * 35 * 3.141592653589793 / 180);
+  const double tactical = j["turning"]["starboard"]["tactical_diameter_m"].get<double>();
+  EXPECT_GT(tactical, 0.9 * steady_diameter_m);
+  EXPECT_LT(tactical, 1.5 * steady_diameter_m);
+  EXPECT_NEAR(tactical, j["turning"]["port"]["tactical_diameter_m"].get<double>(),
+              1e-6 * tactical);  // symmetric
+  EXPECT_EQ(j["criteria"].size(), 5u);
+}
+
+TEST(Trial, StoppingIsNotEvaluableAndBadArgumentsExitTwo) {
+  const auto stopping = shipsim("trial stopping " + q(scene_path("demo.yaml")));
+  EXPECT_EQ(stopping.exit_code, 3);
+  EXPECT_FALSE(nlohmann::json::parse(stopping.output)["evaluated"].get<bool>());
+  EXPECT_EQ(shipsim("trial spiral " + q(scene_path("demo.yaml"))).exit_code, 2);
+  EXPECT_EQ(shipsim("trial turning " + q(scenes_test::malformed_dir() / "15_nan_value.yaml")).exit_code, 2);
 }
 
 }  // namespace
