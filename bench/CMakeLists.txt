@@ -16,3 +16,9 @@ shipsim_warnings(bench_mesh)
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE engine hydro benchmark::benchmark)
 shipsim_warnings(bench_step)
+
+# Sweep: the full navigable-width study (819 cases) on 2 threads, cases/s, against the reference integrator.
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE scenes benchmark::benchmark)
+target_compile_definitions(bench_sweep PRIVATE SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+shipsim_warnings(bench_sweep)
