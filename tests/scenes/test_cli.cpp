@@ -15,7 +15,12 @@ using scenes_test::scene_path;
 using scenes_test::scratch;
 using scenes_test::shipsim;
 
-std::string q(const std::filesystem::path& path) { return "\"" + path.string() + "\""; }
+// A quoted path for the shell. (Built with append: GCC 12 warns falsely, -Wrestrict, on "x" + string + "x".)
+std::string q(const std::filesystem::path& path) {
+  std::string quoted = "\"";
+  quoted.append(path.string()).append("\"");
+  return quoted;
+}
 
 TEST(Check, ExitCodes) {
   EXPECT_EQ(shipsim("check --quiet " + q(scene_path("demo.yaml"))).exit_code, 0);
