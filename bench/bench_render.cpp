@@ -173,9 +173,10 @@ void BM_DemoFrame(benchmark::State& state, render::CameraKind camera, int msaa) 
   renderer.render(states[100]);  // llvmpipe compiles shaders on first use
   std::size_t k = 90;
   double total_ms = 0.0;
+  render::Image image;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    render::Image image = renderer.render(states[k]);
+    renderer.render_into(states[k], image);  // as render_sequence does: one buffer for every frame
     benchmark::DoNotOptimize(image.rgb.data());
     total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     k = k == 110 ? 90 : k + 1;

@@ -395,7 +395,7 @@ struct Renderer::Impl {
                  double width_px);
   void draw_3d(const FrameState& frame, const Camera& cam);
   void draw_section(const FrameState& frame, const Camera& cam);
-  Image read_back();
+  void read_back(Image& image);
   void draw_overlays(Image& image, const FrameState& frame, const Camera& cam);
   void draw_hud(Image& image, const FrameState& frame);
   double arrow_scale(const FrameState& frame) const;
@@ -1005,7 +1005,7 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
   draw_line(dynamic, GL_LINES, 2, cam, {0.85f, 0.95f, 1.0f, 1.0f}, 2.0);
 }
 
-Image Renderer::Impl::read_back() {
+void Renderer::Impl::read_back(Image& image) {
   const int W = settings.width_px, H = settings.height_px;
   if (fbo != 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
@@ -1015,7 +1015,7 @@ Image Renderer::Impl::read_back() {
   }
   glFinish();
   // OSMesa's rows come bottom-up: flip once, dropping alpha.
-  Image image(W, H);
+  if (image.width != W || image.height != H) image = Image(W, H);
   for (int y = 0; y < H; ++y) {
     const std::uint8_t* src = &buffer[static_cast<std::size_t>(H - 1 - y) * W * 4];
     std::uint8_t* dst = image.pixel(0, y);
@@ -1025,7 +1025,6 @@ Image Renderer::Impl::read_back() {
       dst[3 * x + 2] = src[4 * x + 2];
     }
   }
-  return image;
 }
 
 // Text with a one-pixel dark shadow, for labels over the scene.
@@ -1103,6 +1102,12 @@ void Renderer::Impl::draw_hud(Image& image, const FrameState& frame) {
 }
 
 Image Renderer::render(const FrameState& frame) {
+  Image image;
+  render_into(frame, image);
+  return image;
+}
+
+void Renderer::render_into(const FrameState& frame, Image& image) {
   Impl& m = *impl_;
   if (!m.has_run) throw std::logic_error("render: Renderer::render before set_run");
   m.make_current();
@@ -1119,10 +1124,9 @@ Image Renderer::render(const FrameState& frame) {
   } else {
     m.draw_3d(frame, cam);
   }
-  Image image = m.read_back();
+  m.read_back(image);
   m.draw_overlays(image, frame, cam);
   m.draw_hud(image, frame);
-  return image;
 }
 
 }  // namespace render

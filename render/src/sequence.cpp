@@ -218,8 +218,9 @@ SequenceReport render_sequence(Renderer& renderer, std::span<const FrameState> s
     }
   }
   Image poster;
+  Image image;
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    Image image = renderer.render(frames[k]);
+    renderer.render_into(frames[k], image);
     if (settings.write_png_frames) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", k);

@@ -104,6 +104,8 @@ class Renderer {
 
   // Renders one frame (camera, 3D scene, overlays, HUD). Throws std::logic_error before set_run().
   Image render(const FrameState& frame);
+  // The same into `image`, reusing its buffer when the size matches (no allocation per frame: sequences).
+  void render_into(const FrameState& frame, Image& image);
 
   // The pixel position (top-left origin, x right, y down) of an earth-frame point for `frame`'s camera;
   // nullopt behind a perspective camera.
