@@ -120,7 +120,7 @@ class Validator {
     if (node.IsDefined() && !node.IsNull()) {
       if (!node.IsMap()) {
         error(node.Mark(), path, "expected a mapping of keys, got " + node_description(node));
-        return out;
+        return section(YAML::Node(), spec, path, section_mark);  // defaults, so later checks can still run
       }
       for (auto it = node.begin(); it != node.end(); ++it) {
         const YAML::Node key = it->first;
@@ -164,7 +164,11 @@ class Validator {
         document_.marks[key_path] = given_marks[child.name];
         document_.given.push_back(key_path);
         YAML::Node value = this->value(it->second, child, key_path, given_marks[child.name]);
-        if (value.IsDefined()) out[child.name] = value;
+        if (value.IsDefined() && !value.IsNull()) {  // value() returns a null Node for an invalid value
+          out[child.name] = value;
+        } else if (child.default_text) {
+          out[child.name] = YAML::Node(*child.default_text);  // an invalid value: its default stands in
+        }
         continue;
       }
       const bool alternative_given = std::any_of(child.alternatives.begin(), child.alternatives.end(),
@@ -551,7 +555,7 @@ Diagnostic Document::diagnostic(const std::string& path, const std::string& mess
 
 Document parse_document(const std::string& text, const std::string& source_name,
                         const std::filesystem::path& directory, const KeySpec& schema,
-                        const std::vector<Override>& overrides) {
+                        const std::vector<Override>& overrides, bool keep_going) {
   Document document;
   document.source_name = source_name;
   document.directory = directory;
@@ -596,13 +600,14 @@ Document parse_document(const std::string& text, const std::string& source_name,
     std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
       return std::tie(a.line, a.column) < std::tie(b.line, b.column);
     });
-    throw SceneError(diagnostics);
+    if (!keep_going) throw SceneError(diagnostics);
+    document.format_errors = std::move(diagnostics);
   }
   return document;
 }
 
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
-                       const std::vector<Override>& overrides) {
+                       const std::vector<Override>& overrides, bool keep_going) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   if (!in || std::filesystem::is_directory(path, ec)) {
@@ -610,7 +615,7 @@ Document load_document(const std::filesystem::path& path, const KeySpec& schema,
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides);
+  return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides, keep_going);
 }
 
 std::string emit_yaml(const YAML::Node& node) {

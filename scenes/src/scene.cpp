@@ -1,8 +1,10 @@
 #include "scenes/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
@@ -428,20 +430,39 @@ Scene finish(Document document) {
   Scene scene;
   scene.document = std::move(document);
   Checks checks(scene.document);
-  convert(scene, checks);
-  if (!checks.diagnostics().empty()) throw SceneError(checks.diagnostics());
+  std::vector<Diagnostic> errors = scene.document.format_errors;
+  try {
+    convert(scene, checks);
+  } catch (const std::exception&) {
+    // A format error left the document too broken for the consistency checks; the format errors stand.
+    if (errors.empty()) throw;
+  }
+  // Consistency errors on keys that already have a format error would only repeat it (or judge a default).
+  for (const auto& diagnostic : checks.diagnostics()) {
+    const bool repeated = std::any_of(errors.begin(), errors.end(), [&](const Diagnostic& e) {
+      return !e.key_path.empty() &&
+             (e.key_path == diagnostic.key_path || diagnostic.key_path.rfind(e.key_path + ".", 0) == 0);
+    });
+    if (!repeated) errors.push_back(diagnostic);
+  }
+  if (!errors.empty()) {
+    std::stable_sort(errors.begin(), errors.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+    });
+    throw SceneError(errors);
+  }
   return scene;
 }
 
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& path, const std::vector<Override>& overrides) {
-  return finish(load_document(path, scene_schema(), overrides));
+  return finish(load_document(path, scene_schema(), overrides, true));
 }
 
 Scene parse_scene(const std::string& text, const std::string& source_name,
                   const std::filesystem::path& directory, const std::vector<Override>& overrides) {
-  return finish(parse_document(text, source_name, directory, scene_schema(), overrides));
+  return finish(parse_document(text, source_name, directory, scene_schema(), overrides, true));
 }
 
 std::string resolved_yaml(const Scene& scene,

@@ -111,6 +111,23 @@ TEST(Validation, AllErrorsOfAFileAtOnce) {
   }
 }
 
+// Format errors and consistency errors of one file come in one report.
+TEST(Validation, ConsistencyErrorsJoinTheFormatErrors) {
+  try {
+    scenes::parse_scene("format: 1\nship:\n  gm_m: -1\n  breadth_m: -5\ncanal:\n  depth_m: 12\n", "both.yaml",
+                        ".");
+    FAIL() << "accepted";
+  } catch (const scenes::SceneError& error) {
+    const auto& d = error.diagnostics();
+    ASSERT_EQ(d.size(), 3u) << error.what();
+    EXPECT_EQ(d[0].key_path, "ship.gm_m");
+    EXPECT_EQ(d[0].line, 3);
+    EXPECT_EQ(d[1].key_path, "ship.breadth_m");
+    EXPECT_EQ(d[2].key_path, "canal.depth_m");
+    EXPECT_NE(d[2].message.find("starts aground"), std::string::npos);
+  }
+}
+
 TEST(Validation, NonPositiveGmNeedsAnAcknowledgement) {
   EXPECT_THROW(scenes::parse_scene("format: 1\nship: {gm_m: 0}\n", "s.yaml", "."), scenes::SceneError);
   const auto scene =

@@ -28,6 +28,8 @@ struct Document {
   YAML::Node resolved;                      // defaults filled; keys in schema order
   std::map<std::string, YAML::Mark> marks;  // key path -> position of the given value (absent: a default)
   std::vector<std::string> given;           // key paths the file (or an override) stated explicitly
+  // With keep_going: the format errors found (an invalid value's default stands in for it in `resolved`).
+  std::vector<Diagnostic> format_errors;
 
   // The value at a key path (must exist in the resolved tree).
   YAML::Node at(const std::string& path) const;
@@ -45,14 +47,16 @@ struct Document {
 
 // Parses YAML text and validates it against `schema`: unknown keys (with a "did you mean"), wrong types,
 // out-of-range values, conflicting alternatives, missing required keys. Every error of the text is collected;
-// if there is any, throws SceneError with all of them. Overrides are applied to the parsed tree first (an
-// override replaces the key's alternatives).
+// if there is any, throws SceneError with all of them, or with keep_going returns them in format_errors (so
+// the caller can add its consistency checks to the same report). Unreadable, empty, non-YAML or non-mapping
+// text always throws. Overrides are applied to the parsed tree first (an override replaces the key's
+// alternatives).
 Document parse_document(const std::string& text, const std::string& source_name,
                         const std::filesystem::path& directory, const KeySpec& schema,
-                        const std::vector<Override>& overrides = {});
+                        const std::vector<Override>& overrides = {}, bool keep_going = false);
 // Reads the file (a SceneError naming it if it cannot be read) and parses it.
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
-                       const std::vector<Override>& overrides = {});
+                       const std::vector<Override>& overrides = {}, bool keep_going = false);
 
 // The YAML text of a node, block style.
 std::string emit_yaml(const YAML::Node& node);
