@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
+#include "scenes/sweep.hpp"
 #include "scenes_test_support.hpp"
 
 namespace {
@@ -180,6 +182,42 @@ TEST(Trial, StoppingIsNotEvaluableAndBadArgumentsExitTwo) {
   EXPECT_FALSE(nlohmann::json::parse(stopping.output)["evaluated"].get<bool>());
   EXPECT_EQ(shipsim("trial spiral " + q(scene_path("demo.yaml"))).exit_code, 2);
   EXPECT_EQ(shipsim("trial turning " + q(scenes_test::malformed_dir() / "15_nan_value.yaml")).exit_code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// A sweep killed (SIGKILL) at an arbitrary moment leaves a results.csv of whole rows, and --resume completes
+// it to the file one uninterrupted run writes. (Wherever the kill lands, even before the first row or after
+// the last, both statements hold.)
+TEST(SweepCommand, KilledMidwayStaysValidAndResumes) {
+  const auto dir = scratch("sweep_kill");
+  scenes_test::write_file(dir / "s.sweep.yaml",
+                          "format: 1\nbase: " + scene_path("matsumura_delta0.yaml").string() +
+                              "\naxes:\n  initial.offset_B: {from: 0.2, to: 1.2, step: 0.1}\n"
+                              "  run.time_step_s: [0.25, 0.5]\n");
+  const std::string sweep = "sweep --quiet --jobs 2 " + q(dir / "s.sweep.yaml");
+  ASSERT_EQ(shipsim(sweep + " --out " + q(dir / "whole")).exit_code, 0);
+  const std::string kill = "(\"" + std::string(SHIPSIM_EXE) + "\" " + sweep + " --out " + q(dir / "killed") +
+                           " & pid=$!; sleep 0.3; kill -9 $pid; wait $pid) >/dev/null 2>&1";
+  const int status = std::system(kill.c_str());
+  (void)status;  // the kill makes the status meaningless; the files are what is checked
+  if (std::filesystem::exists(dir / "killed/results.csv")) {
+    const std::string text = scenes_test::read_file(dir / "killed/results.csv");
+    std::istringstream lines(text);
+    std::string line;
+    std::size_t columns = 0;
+    while (std::getline(lines, line)) {
+      if (lines.eof() && text.back() != '\n') break;  // only a trailing partial line may be incomplete
+      const auto cells = scenes::parse_csv_line(line);
+      if (columns == 0) columns = cells.size();
+      EXPECT_EQ(cells.size(), columns) << line;
+    }
+  }
+  ASSERT_EQ(shipsim(sweep + " --resume --out " + q(dir / "killed")).exit_code, 0);
+  EXPECT_EQ(scenes_test::read_file(dir / "killed/results.csv"),
+            scenes_test::read_file(dir / "whole/results.csv"));
 }
 
 }  // namespace
