@@ -13,11 +13,4 @@ add_library(scenes STATIC
 )
 target_include_directories(scenes PUBLIC include)
 target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-# The Bullet engine's Simulation is used when the engine library builds it.
-get_target_property(_engine_sources engine SOURCES)
-if("src/simulation.cpp" IN_LIST _engine_sources)
-  target_compile_definitions(scenes PRIVATE SCENES_HAVE_SIMULATION=1)
-else()
-  target_compile_definitions(scenes PRIVATE SCENES_HAVE_SIMULATION=0)
-endif()
 shipsim_warnings(scenes)

@@ -6,9 +6,7 @@
 
 #include "hydro/units.hpp"
 
-#if SCENES_HAVE_SIMULATION
 #include "engine/simulation.hpp"
-#endif
 
 namespace scenes {
 
@@ -115,7 +113,6 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   return report;
 }
 
-#if SCENES_HAVE_SIMULATION
 RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   engine::ScenarioConfig config = scene.config;
   engine::Simulation simulation(config);
@@ -232,7 +229,6 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   if (r.squat_outside_validity) report.warnings.push_back("squat: " + r.squat_validity_note);
   return report;
 }
-#endif
 
 std::string fixed(double value, int decimals) {
   if (std::isnan(value)) return "";
@@ -256,11 +252,7 @@ nlohmann::ordered_json number_or_null(double value) {
 
 RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (scene.engine == EngineKind::kReference) return run_reference_engine(scene, options);
-#if SCENES_HAVE_SIMULATION
   return run_bullet_engine(scene, options);
-#else
-  throw std::runtime_error("this build has no Bullet engine (engine::Simulation); set run.engine: reference");
-#endif
 }
 
 const std::vector<std::string>& summary_columns() {
