@@ -38,6 +38,15 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Sanitizers: every project target compiled and linked with ASan + UBSan (scripts/test-sanitized).
+option(SHIPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SHIPSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (clang only) in tests/fuzz; scripts/fuzz runs them.
+option(SHIPSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
 # Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim; render <- shipsim.
 add_subdirectory(hydro)
 add_subdirectory(assets)
@@ -46,4 +55,7 @@ add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(engine/shipsim)
 add_subdirectory(tests)
+if(SHIPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 add_subdirectory(bench)

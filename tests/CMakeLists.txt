@@ -6,3 +6,5 @@ add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(shipsim)
+# Fuzz replay, the bounded fuzz run and the malformed-input tests (tests/fuzz/Smoke.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/Smoke.cmake)
