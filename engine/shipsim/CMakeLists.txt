@@ -13,6 +13,8 @@ add_executable(shipsim
   cmd_indices.cpp
   cmd_kappa.cpp
   cmd_hull.cpp
+  cmd_render.cpp
+  run_render.cpp
   cmd_plot.cpp
 )
 target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "run_render.hpp"
 #include "scenes/outputs.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
@@ -11,7 +12,19 @@
 namespace {
 
 int run_run(const std::vector<std::string>& arguments) {
-  const shipsim::Args args(arguments, {"out"}, {"quiet"});
+  std::vector<std::string> values = shipsim::render_value_options();
+  values.push_back("out");
+  std::vector<std::string> flags = shipsim::render_flag_options();
+  flags.push_back("quiet");
+  flags.push_back("render");
+  const shipsim::Args args(arguments, values, flags);
+  for (const auto& name : values) {
+    if (name != "out" && args.has(name) && !args.flag("render")) {
+      throw shipsim::UsageError("option --" + name + " needs --render");
+    }
+  }
+  // Parsed before the run so a bad render option fails fast.
+  const shipsim::RunRenderOptions render_options = shipsim::render_options_from(args);
   if (args.positional().size() != 1) throw shipsim::UsageError("expected exactly one SCENE file");
   const std::string out_dir = args.required_text("out");
   scenes::Scene scene;
@@ -36,12 +49,24 @@ int run_run(const std::vector<std::string>& arguments) {
               << report.events.size() << " event(s); outputs in " << out_dir << "\n";
     for (const auto& warning : report.warnings) std::cerr << "shipsim run: note: " << warning << "\n";
   }
+  if (args.flag("render")) {
+    const auto render_dir = std::filesystem::path(out_dir) / "render";
+    const render::SequenceReport rendered = shipsim::render_run_folder(out_dir, render_dir, render_options);
+    if (!quiet) {
+      std::cerr << "shipsim run: rendered " << rendered.frame_count << " frames into " << render_dir.string()
+                << (rendered.mp4_written ? " (render.mp4, poster.png)" : "") << "\n";
+    }
+    if (render_options.sequence.write_mp4 && !rendered.mp4_written) {
+      std::cerr << "shipsim run: no MP4: " << rendered.mp4_error << " (PNG frames and poster written)\n";
+      return shipsim::kExitRuntimeError;
+    }
+  }
   return shipsim::kExitOk;
 }
 
 const bool registered = shipsim::register_command(
     {"run", "run a scene and write its output folder",
-     "usage: shipsim run SCENE --out DIR [--quiet]\n\n"
+     "usage: shipsim run SCENE --out DIR [--quiet] [--render [render options]]\n\n"
      "Runs the scene and writes into DIR:\n"
      "  timeseries.csv       one row per output interval; column names carry units (t_s, heading_deg, ...)\n"
      "  events.json          collisions, groundings, limit-line crossings (time, station, offset, detail)\n"
@@ -49,8 +74,11 @@ const bool registered = shipsim::register_command(
      "  scene.resolved.yaml  the scene with every default filled in (plus inputs/ with referenced files):\n"
      "                       `shipsim run DIR/scene.resolved.yaml --out DIR2` reproduces the run\n"
      "Each file is written to a temporary name and renamed; summary.json comes last.\n\n"
-     "  --quiet  no progress or summary on stderr\n\n"
-     "Exit codes: 0 done, 2 invalid scene or arguments, 3 the run failed.\n",
+     "  --quiet  no progress or summary on stderr\n"
+     "  --render also render the run into DIR/render/ (as shipsim render DIR --out DIR/render):\n" +
+         shipsim::render_options_help() +
+         "\n"
+         "Exit codes: 0 done, 2 invalid scene or arguments, 3 the run failed.\n",
      run_run});
 
 }  // namespace

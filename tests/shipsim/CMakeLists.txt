@@ -1,6 +1,7 @@
 # Tests of the shipsim command line: each runs the built executable (SHIPSIM_EXE) and checks its output and exit code.
 add_executable(test_shipsim
   test_cli_kappa.cpp
+  test_cli_render.cpp
   test_indices.cpp
 )
 target_link_libraries(test_shipsim PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)

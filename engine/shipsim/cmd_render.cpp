@@ -1,0 +1,46 @@
+// shipsim render RUN_DIR --out DIR: headless video of a recorded run (OSMesa; no GPU, no window).
+
+#include <iostream>
+
+#include "command.hpp"
+#include "run_render.hpp"
+
+namespace {
+
+int run_render(const std::vector<std::string>& arguments) {
+  std::vector<std::string> values = shipsim::render_value_options();
+  values.push_back("out");
+  std::vector<std::string> flags = shipsim::render_flag_options();
+  flags.push_back("quiet");
+  const shipsim::Args args(arguments, values, flags);
+  if (args.positional().size() != 1) throw shipsim::UsageError("expected exactly one RUN_DIR");
+  const std::string out_dir = args.required_text("out");
+  const shipsim::RunRenderOptions options = shipsim::render_options_from(args);
+  const render::SequenceReport report = shipsim::render_run_folder(args.positional()[0], out_dir, options);
+  if (!options.quiet) {
+    std::cerr << "shipsim render: " << report.frame_count << " frames in " << out_dir;
+    if (report.mp4_written) std::cerr << "; video " << report.mp4_path.string();
+    std::cerr << "; poster " << report.poster_path.string() << "\n";
+  }
+  if (options.sequence.write_mp4 && !report.mp4_written) {
+    std::cerr << "shipsim render: no MP4: " << report.mp4_error
+              << " (the PNG frames and poster are written)\n";
+    return shipsim::kExitRuntimeError;
+  }
+  return shipsim::kExitOk;
+}
+
+const bool registered = shipsim::register_command(
+    {"render", "render a run folder to PNG frames and an MP4 video (headless)",
+     "usage: shipsim render RUN_DIR --out DIR [options]\n\n"
+     "Draws the run recorded in RUN_DIR (by shipsim run) with OSMesa, no GPU or window needed, and writes\n"
+     "DIR/frame_00000.png ..., DIR/render.mp4 (H.264, yuv420p) and DIR/poster.png. Each file is written to "
+     "a\n"
+     "temporary name and renamed.\n\n" +
+         shipsim::render_options_help() +
+         "  --quiet            no progress on stderr\n\n"
+         "Exit codes: 0 done, 2 bad arguments or not a run folder, 3 rendering failed or no MP4 (ffmpeg "
+         "missing).\n",
+     run_render});
+
+}  // namespace

@@ -1,0 +1,37 @@
+#pragma once
+// Rendering a run folder (written by `shipsim run`): the glue between scenes/engine/assets (geometry) and
+// render (which draws plain snapshots and never sees Bullet). Shared by `shipsim render` and `shipsim run
+// --render`.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "render/renderer.hpp"
+#include "render/sequence.hpp"
+
+namespace shipsim {
+
+// What to render and how; the CLI's options.
+struct RunRenderOptions {
+  render::RenderSettings settings;  // size, camera, overlays
+  render::SequenceSettings sequence;
+  bool quiet = false;
+};
+
+// The options shared by the commands that render, and their parsed values.
+const std::vector<std::string>& render_value_options();  // camera, size, fps, speedup, poster-time, ffmpeg
+const std::vector<std::string>& render_flag_options();   // no-frames, no-mp4, no-hud, no-forces
+
+RunRenderOptions render_options_from(const Args& args);
+std::string render_options_help();
+
+// Renders run_dir (scene.resolved.yaml, timeseries.csv, events.json) into out_dir: frame_00000.png ...,
+// render.mp4 and poster.png. Throws UsageError for a folder that is not a run folder, std::runtime_error when
+// rendering or writing fails. Returns the report (frame count, whether the MP4 was written and why not).
+render::SequenceReport render_run_folder(const std::filesystem::path& run_dir,
+                                         const std::filesystem::path& out_dir,
+                                         const RunRenderOptions& options);
+
+}  // namespace shipsim

@@ -1,0 +1,143 @@
+// `shipsim run --render` and `shipsim render` end to end: a short run rendered headless to PNG frames, an MP4
+// (checked with ffprobe) and a poster; the frame count follows from duration, speed-up and frame rate.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kShipsim = SHIPSIM_EXE;
+
+// Joins pieces into one command line (appending avoids GCC 12's false -Wrestrict on "literal" + string).
+std::string join(std::initializer_list<std::string_view> pieces) {
+  std::string out;
+  for (const auto piece : pieces) out.append(piece);
+  return out;
+}
+
+std::string shell_quoted(const fs::path& path) { return join({"'", path.string(), "'"}); }
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun run_command(const std::string& command) {
+  CliRun run;
+  const std::string line = join({command, " 2>&1"});
+  FILE* pipe = popen(line.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  std::size_t count = 0;
+  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, count);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+CliRun run_shipsim(const std::string& arguments) {
+  return run_command(join({shell_quoted(kShipsim), " ", arguments}));
+}
+
+// Width and height from a PNG's IHDR chunk.
+std::pair<int, int> png_size(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[24] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  const auto be32 = [&](int at) {
+    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
+  };
+  return {be32(16), be32(20)};
+}
+
+int count_frames(const fs::path& dir) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("frame_", 0) == 0) ++count;
+  }
+  return count;
+}
+
+class CliRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / join({"shipsim_test_cli_render_", std::to_string(getpid())});
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // 40 s of Matsumura's tanker 0.6 B off the axis, recorded every second.
+    std::ofstream(dir_ / "short.yaml") << "format: 1\n"
+                                          "name: short\n"
+                                          "initial:\n  offset_B: 0.6\n  speed_kn: 8\n"
+                                          "run:\n  duration_s: 40\n  time_step_s: 0.2\n  substeps: 5\n"
+                                          "outputs:\n  interval_s: 1\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliRender, RunRenderWritesFramesMp4AndPoster) {
+  const fs::path out = dir_ / "run";
+  const CliRun run =
+      run_shipsim(join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(out),
+                        " --render --size 160x90 --fps 10 --speedup 10 --camera top --quiet"}));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // Frames at t = 0, 1, ..., 40 s of simulated time: speed-up 10 at 10 fps is 1 simulated second per frame.
+  const fs::path render_dir = out / "render";
+  EXPECT_EQ(count_frames(render_dir), 41);
+  EXPECT_EQ(png_size(render_dir / "frame_00000.png"), std::make_pair(160, 90));
+  EXPECT_EQ(png_size(render_dir / "poster.png"), std::make_pair(160, 90));
+  const CliRun probe =
+      run_command(join({"ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                        "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 ",
+                        shell_quoted(render_dir / "render.mp4")}));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  EXPECT_EQ(probe.output, "h264,160,90,yuv420p,41\n");
+}
+
+TEST_F(CliRender, RenderOfARunFolderWithoutFfmpegStillWritesThePngs) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(
+      run_shipsim(join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(out), " --quiet"}))
+          .exit_code,
+      0);
+  const fs::path video = dir_ / "video";
+  const CliRun render =
+      run_shipsim(join({"render ", shell_quoted(out), " --out ", shell_quoted(video),
+                        " --size 64x36 --fps 1 --speedup 10 --ffmpeg /nonexistent/ffmpeg --quiet"}));
+  EXPECT_EQ(render.exit_code, 3) << render.output;
+  EXPECT_NE(render.output.find("no MP4"), std::string::npos) << render.output;
+  EXPECT_EQ(count_frames(video), 5);  // t = 0, 10, 20, 30, 40 s
+  EXPECT_TRUE(fs::exists(video / "poster.png"));
+  EXPECT_FALSE(fs::exists(video / "render.mp4"));
+}
+
+TEST_F(CliRender, BadArgumentsExit2NamingTheOption) {
+  const std::string run =
+      join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(dir_ / "bad")});
+  struct Case {
+    std::string arguments;
+    std::string message;
+  };
+  const Case cases[] = {
+      {join({"render ", shell_quoted(dir_), " --out ", shell_quoted(dir_ / "bad")}), "not a run folder"},
+      {join({run, " --render --size 161x90"}), "--size"},
+      {join({run, " --render --camera sideways"}), "sideways"},
+      {join({run, " --render --fps 0"}), "--fps"},
+      {join({run, " --camera top"}), "--camera needs --render"},
+  };
+  for (const auto& c : cases) {
+    const CliRun result = run_shipsim(c.arguments);
+    EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n" << result.output;
+    EXPECT_NE(result.output.find(c.message), std::string::npos) << c.arguments << "\n" << result.output;
+  }
+}
+
+}  // namespace
