@@ -300,6 +300,9 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
   world.setGravity(btVector3(0, 0, config.environment.gravity_m_s2));
   world.setInternalTickCallback(pre_tick_callback, this, true);
   world.setInternalTickCallback(post_tick_callback, this, false);
+  // Refresh only active bodies' bounding boxes each substep: the canal's static bodies (put to sleep by
+  // addRigidBody) never move, so their boxes stay those computed when they were added.
+  world.setForceUpdateAllAabbs(false);
 
   // Canal bodies.
   CanalBodyOptions canal_options;
