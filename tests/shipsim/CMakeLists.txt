@@ -1,5 +1,6 @@
 # Tests of the shipsim command line: each runs the built executable (SHIPSIM_EXE) and checks its output and exit code.
 add_executable(test_shipsim
+  test_cli_hull.cpp
   test_cli_kappa.cpp
   test_cli_render.cpp
   test_indices.cpp
