@@ -22,3 +22,10 @@ add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE scenes benchmark::benchmark)
 target_compile_definitions(bench_sweep PRIVATE SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 shipsim_warnings(bench_sweep)
+
+# Turning trial: a 35 deg, 1000 s trial on the full engine (ms per trial, target <= 40 ms), its tactical
+# diameter at the scene's step and at half of it, against a plain 3-DOF Euler floor.
+add_executable(bench_trial bench_trial.cpp)
+target_link_libraries(bench_trial PRIVATE scenes engine hydro benchmark::benchmark)
+target_compile_definitions(bench_trial PRIVATE SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+shipsim_warnings(bench_trial)
