@@ -374,7 +374,13 @@ Simulation::Impl::Impl(const ScenarioConfig& scenario)
       std::numeric_limits<double>::infinity();
   summary.max_sway_station_m = start_station_m;
   refresh();
-  if (config.recorder.enabled) record();
+  if (config.recorder.enabled) {
+    // The samples a run to duration_s records (capped: a run may stop long before a huge duration), reserved
+    // once instead of grown by doubling copies.
+    const double expected = run.duration_s / (run.time_step_s * static_cast<double>(record_every_steps)) + 2;
+    result.samples.reserve(static_cast<std::size_t>(std::min(expected, 65536.0)));
+    record();
+  }
 }
 
 Simulation::Impl::~Impl() {
