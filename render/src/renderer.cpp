@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -1016,14 +1017,13 @@ void Renderer::Impl::read_back(Image& image) {
   glFinish();
   // OSMesa's rows come bottom-up: flip once, dropping alpha.
   if (image.width != W || image.height != H) image = Image(W, H);
+  // Each pixel is copied as one 4-byte word whose fourth byte the next pixel overwrites (the last pixel of a
+  // row takes 3 bytes): word moves, where byte moves cost about 3x as much.
   for (int y = 0; y < H; ++y) {
     const std::uint8_t* src = &buffer[static_cast<std::size_t>(H - 1 - y) * W * 4];
     std::uint8_t* dst = image.pixel(0, y);
-    for (int x = 0; x < W; ++x) {
-      dst[3 * x + 0] = src[4 * x + 0];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
+    for (int x = 0; x < W - 1; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+    std::memcpy(dst + 3 * (W - 1), src + 4 * (W - 1), 3);
   }
 }
 
