@@ -972,16 +972,17 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
     for (const auto& t : mesh.triangles) {
       std::array<Vector3d, 3> p{mesh.positions_m[t[0]], mesh.positions_m[t[1]], mesh.positions_m[t[2]]};
       std::array<double, 3> d{p[0].x() - xc, p[1].x() - xc, p[2].x() - xc};
-      std::vector<Vector2d> hits;  // (y, z)
+      std::array<Vector2d, 3> hits;  // (y, z); no heap allocation per triangle per frame
+      int hit_count = 0;
       for (int e = 0; e < 3; ++e) {
         const int f = (e + 1) % 3;
         if ((d[e] < 0.0) != (d[f] < 0.0)) {
           const double s = d[e] / (d[e] - d[f]);
           const Vector3d q = p[e] + s * (p[f] - p[e]);
-          hits.emplace_back(q.y(), q.z());
+          hits[static_cast<std::size_t>(hit_count++)] = Vector2d(q.y(), q.z());
         }
       }
-      if (hits.size() != 2) continue;
+      if (hit_count != 2) continue;
       const Rgba colour = mesh.colour;
       const Rgba shade{0.75f * colour.r, 0.75f * colour.g, 0.75f * colour.b, 1.0f};
       const Vector2d& a = hits[0];
