@@ -20,7 +20,7 @@
 // Both are printed and both verdicts given; when wall exceeds CPU by more than 20 % the machine was busy
 // (the build machine is shared by 2 cores of compiles) and the CPU verdict is the one that says what the
 // trial costs.
-// Where the time goes (callgrind, one trial at 0.2 s, after the two engine fixes of this benchmark's issue):
+// Where the time goes (callgrind, one trial at 0.1 s, after the bounding-box fix):
 // Bullet's stepSimulation ~67 % without our callbacks (constraint solver 18 % with no contact at all,
 // collision detection 16 %, transform integration 8 %, predictive contacts 7 %, islands 3 %, its built-in
 // profiler 4 %); the force model in the substep callback 11 %; the per-step refresh (hull clearances against
