@@ -96,7 +96,15 @@ render::RunHistory history_for(const scenes::Scene& scene) {
   }
   history.canal.water = {x_min, x_max, y_min, y_max};
 
-  // Hull: the generated Nasu hull of the particulars, moved from the hull frame to G.
+  // Hull: the scene's mesh_file (kind mesh, already in the body frame), else the generated Nasu hull of the
+  // particulars, moved from the hull frame to G.
+  if (!scene.hull_mesh_B.vertices_m.empty()) {
+    history.hull.mesh = to_render_mesh(scene.hull_mesh_B, "hull", {0.62f, 0.16f, 0.12f, 1.0f}, false);
+    history.hull.length_m = ship.L_m;
+    history.hull.breadth_m = ship.B_m;
+    history.hull.draft_m = ship.d_m;
+    return history;
+  }
   hydro::NasuHullParticulars particulars;
   particulars.length_pp_m = ship.L_m;
   particulars.breadth_m = ship.B_m;

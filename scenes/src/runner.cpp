@@ -251,8 +251,10 @@ nlohmann::ordered_json number_or_null(double value) {
 }  // namespace
 
 RunReport run_scene(const Scene& scene, const RunOptions& options) {
-  if (scene.engine == EngineKind::kReference) return run_reference_engine(scene, options);
-  return run_bullet_engine(scene, options);
+  RunReport report = scene.engine == EngineKind::kReference ? run_reference_engine(scene, options)
+                                                            : run_bullet_engine(scene, options);
+  report.warnings.insert(report.warnings.begin(), scene.warnings.begin(), scene.warnings.end());
+  return report;
 }
 
 const std::vector<std::string>& summary_columns() {

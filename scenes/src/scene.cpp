@@ -6,6 +6,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "assets/hull_asset.hpp"
+#include "assets/hull_generator.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
 
@@ -52,6 +54,123 @@ engine::PidConfig pid_config(const Document& d, const std::string& prefix) {
   pid.kd_s = d.number(prefix + ".kd_s");
   pid.integral_limit_rad_s = d.number(prefix + ".integral_limit_rad_s");
   return pid;
+}
+
+// "z_down" / "z_up" / "y_up" (the format's first spellings) or a signed axis ("+y", "-z", ...).
+assets::Axis up_axis(const std::string& text) {
+  if (text == "z_down") return assets::Axis::kNegZ;
+  if (text == "z_up") return assets::Axis::kPosZ;
+  if (text == "y_up") return assets::Axis::kPosY;
+  return assets::parse_axis(text);
+}
+
+// ship.hull: a mesh_file imported in its declared frame (its checks' findings become scene warnings, its
+// failures scene errors on the key) and the collision shape. Needs the particulars converted first.
+void convert_hull(Scene& scene, Checks& checks) {
+  const Document& d = scene.document;
+  engine::ShipConfig& ship = scene.config.ship;
+  const bool mesh = d.text("ship.hull.kind") == "mesh";
+  const bool decomposition = d.text("ship.hull.collision_shape") == "convex_decomposition";
+  ship.collision_shape.kind = decomposition ? engine::CollisionShapeKind::kConvexDecomposition
+                                            : engine::CollisionShapeKind::kConvexHull;
+  const std::size_t max_parts_triangles = ship.collision_shape.max_decomposition_triangles;
+  // G in the hull frame (midships on the waterline): LCG 0 (the engine's G is at midships), KG above the
+  // keel.
+  const Eigen::Vector3d p_HG_H_m(0.0, 0.0, ship.d_m - ship.KG_m);
+
+  if (!mesh) {
+    // (The frame keys have defaults, which a resolved scene states: only the files are refused here.)
+    for (const char* key : {"ship.hull.mesh_file", "ship.hull.collision_mesh_file"}) {
+      if (d.was_given(key))
+        checks.error(key, std::string("ship.hull.") + split_key_path(key).back().name +
+                              " is used only with ship.hull.kind: mesh");
+    }
+    if (decomposition && ship.L_m > 0 && ship.B_m > 0 && ship.d_m > 0 && ship.D_m >= ship.d_m) {
+      // The generated hull at full resolution is too fine for HACD: decompose its coarse version.
+      hydro::NasuHullParticulars particulars;
+      particulars.length_pp_m = ship.L_m;
+      particulars.breadth_m = ship.B_m;
+      particulars.depth_m = ship.D_m;
+      particulars.draft_m = ship.d_m;
+      particulars.block_coefficient = ship.Cb;
+      particulars.waterplane_coefficient = ship.Cw;
+      particulars.midship_coefficient = ship.Cm;
+      try {
+        const assets::GeneratedHull coarse =
+            assets::generate_hull(particulars, assets::coarse_hull_options());
+        ship.collision_mesh_B = assets::to_body_frame(coarse.mesh_H, p_HG_H_m);
+      } catch (const std::exception& error) {
+        checks.error("ship.hull.collision_shape",
+                     std::string("cannot generate the coarse hull to decompose: ") + error.what());
+      }
+    }
+    return;
+  }
+
+  if (!d.has("ship.hull.mesh_file")) {
+    // A mesh_file that was given but not found already has its error.
+    if (!d.was_given("ship.hull.mesh_file"))
+      checks.error("ship.hull.kind", "kind mesh needs ship.hull.mesh_file");
+    return;
+  }
+  assets::ImportOptions options;
+  options.frame.up = up_axis(d.text("ship.hull.mesh_up_axis"));
+  options.frame.forward = assets::parse_axis(d.text("ship.hull.mesh_forward_axis"));
+  options.frame.metres_per_unit = d.number("ship.hull.mesh_scale");
+  options.frame.origin = assets::parse_origin(d.text("ship.hull.mesh_origin"));
+  options.frame.draft_m = ship.d_m;
+  options.max_triangles = static_cast<std::size_t>(d.integer("ship.hull.mesh_max_triangles"));
+  if (std::abs(assets::axis_vector(options.frame.up).dot(assets::axis_vector(options.frame.forward))) > 0.5) {
+    checks.error("ship.hull.mesh_forward_axis",
+                 "the mesh's forward axis " + d.text("ship.hull.mesh_forward_axis") +
+                     " must be perpendicular to its up axis " + d.text("ship.hull.mesh_up_axis"));
+    return;
+  }
+  if (!(ship.L_m > 0 && ship.B_m > 0 && ship.d_m > 0)) return;  // the particulars have their own errors
+
+  const auto file = d.file("ship.hull.mesh_file");
+  scene.referenced_files.push_back(file);
+  assets::StatedParticulars stated;
+  stated.length_m = ship.L_m;
+  stated.breadth_m = ship.B_m;
+  stated.draft_m = ship.d_m;
+  stated.block_coefficient = ship.Cb;
+  stated.waterplane_coefficient = ship.Cw;
+  stated.midship_coefficient = ship.Cm;
+  try {
+    const assets::HullAsset asset = assets::load_hull_asset(file, options, stated, ship.D_m);
+    for (const auto& warning : asset.warnings) {
+      const Diagnostic at = d.diagnostic("ship.hull.mesh_file", warning);
+      scene.warnings.push_back("hull mesh " + at.to_string());
+    }
+    scene.hull_mesh_B = assets::to_body_frame(asset.imported.mesh_H, p_HG_H_m);
+  } catch (const std::exception& error) {
+    checks.error("ship.hull.mesh_file", error.what());
+    return;
+  }
+
+  ship.collision_mesh_B = scene.hull_mesh_B;
+  std::string collision_key = "ship.hull.mesh_file";
+  if (d.has("ship.hull.collision_mesh_file")) {
+    collision_key = "ship.hull.collision_mesh_file";
+    const auto collision_file = d.file(collision_key);
+    scene.referenced_files.push_back(collision_file);
+    try {
+      ship.collision_mesh_B =
+          assets::to_body_frame(assets::import_mesh(collision_file, options).mesh_H, p_HG_H_m);
+    } catch (const std::exception& error) {
+      checks.error(collision_key, error.what());
+      return;
+    }
+  }
+  const std::size_t triangles = ship.collision_mesh_B.triangles.size();
+  if (decomposition && triangles > max_parts_triangles) {
+    checks.error("ship.hull.collision_shape",
+                 "convex_decomposition takes at most " + std::to_string(max_parts_triangles) +
+                     " triangles (HACD's time grows steeply) but " + collision_key + " has " +
+                     std::to_string(triangles) +
+                     ": give a coarse ship.hull.collision_mesh_file, or use convex_hull");
+  }
 }
 
 // The whole conversion; consistency errors go to `checks`.
@@ -197,19 +316,7 @@ void convert(Scene& scene, Checks& checks) {
   ship.vertical.squat = squat == "none"      ? engine::SquatFormula::kNone
                         : squat == "barrass" ? engine::SquatFormula::kBarrass
                                              : engine::SquatFormula::kIcorels;
-  if (d.text("ship.hull.kind") == "mesh") {
-    if (!d.has("ship.hull.mesh_file")) {
-      checks.error("ship.hull.kind", "kind mesh needs ship.hull.mesh_file");
-    } else {
-      scene.referenced_files.push_back(d.file("ship.hull.mesh_file"));
-    }
-    // engine::ShipConfig has no mesh hull yet: refuse rather than silently run the generated hull.
-    checks.error("ship.hull.kind",
-                 "a mesh hull is not supported by the engine yet (engine::ShipConfig builds the "
-                 "generated hull); use kind: generated");
-  } else if (d.has("ship.hull.mesh_file")) {
-    checks.error("ship.hull.mesh_file", "a mesh_file is used only with ship.hull.kind: mesh");
-  }
+  convert_hull(scene, checks);
 
   // ---- Canal.
   engine::CanalConfig& canal = c.canal;
@@ -468,7 +575,8 @@ Scene parse_scene(const std::string& text, const std::string& source_name,
 std::string resolved_yaml(const Scene& scene,
                           const std::vector<std::pair<std::filesystem::path, std::string>>& rename) {
   YAML::Node tree = YAML::Clone(scene.document.resolved);
-  for (const char* key : {"ship.hydro.derivatives_file", "ship.hull.mesh_file"}) {
+  for (const char* key :
+       {"ship.hydro.derivatives_file", "ship.hull.mesh_file", "ship.hull.collision_mesh_file"}) {
     if (!scene.document.has(key)) continue;
     const auto absolute = scene.document.file(key);
     std::string replacement = absolute.string();

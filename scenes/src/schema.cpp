@@ -245,16 +245,43 @@ KeySpec build_scene_schema() {
                           choice("squat", {"icorels", "barrass", "none"}, "icorels",
                                  "squat formula (sinkage and trim in shallow water)"),
                       }),
-              section("hull", "the hull's shape",
-                      {
-                          choice("kind", {"generated", "mesh"}, "generated",
-                                 "generated: the engine's hull from the particulars; mesh: mesh_file "
-                                 "(reserved: not yet supported by the engine)"),
-                          path("mesh_file", "hull mesh asset (kind mesh), relative to the scene file"),
-                          choice("mesh_up_axis", {"z_down", "z_up", "y_up"}, "z_down",
-                                 "the mesh file's vertical axis; turned into this code's z-down frame once"),
-                          num("mesh_scale", "-", "1", "scale from mesh units to m").gt(0).le(1000),
-                      }),
+              section(
+                  "hull", "the hull's shape",
+                  {
+                      choice("kind", {"generated", "mesh"}, "generated",
+                             "generated: the engine's hull from the particulars; mesh: mesh_file "
+                             "(drawn, and collides with the banks; the forces still come from the "
+                             "particulars)"),
+                      path("mesh_file",
+                           "hull mesh asset (kind mesh; OBJ, STL, PLY, glTF/GLB), relative to the scene "
+                           "file"),
+                      choice("mesh_up_axis", {"z_down", "z_up", "y_up", "+x", "-x", "+y", "-y", "+z", "-z"},
+                             "z_down",
+                             "the mesh file's up direction (z_down = -z, z_up = +z, y_up = +y; glTF/GLB: "
+                             "+y); mapped into the hull frame (z down) once"),
+                      choice("mesh_forward_axis", {"+x", "-x", "+y", "-y", "+z", "-z"}, "+x",
+                             "the mesh file's bow direction (glTF/GLB: +z); perpendicular to "
+                             "mesh_up_axis"),
+                      num("mesh_scale", "m/unit", "1", "metres per mesh unit (0.001 for millimetres)")
+                          .gt(0)
+                          .le(1000),
+                      choice("mesh_origin", {"as-authored", "bbox"}, "as-authored",
+                             "as-authored: the file's origin is midships on the centreline in the "
+                             "waterplane; bbox: the bounding box's mid-length and centreline at "
+                             "midships, its bottom at the draft"),
+                      integer("mesh_max_triangles", "2000000",
+                              "a mesh_file (or collision_mesh_file) with more triangles is refused before "
+                              "it is read")
+                          .ge(1)
+                          .le(50000000),
+                      choice("collision_shape", {"convex_hull", "convex_decomposition"}, "convex_hull",
+                             "the bank-contact shape: one convex hull, or HACD's convex decomposition "
+                             "(at most 1200 triangles: give collision_mesh_file for a fine mesh; kind "
+                             "generated decomposes the coarse generated hull)"),
+                      path("collision_mesh_file",
+                           "coarse hull mesh for the collision shape (kind mesh), in mesh_file's frame "
+                           "and scale; empty = mesh_file itself"),
+                  }),
           }),
       section(
           "canal", "cross-section, centreline and bank effect",

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "assets/mesh.hpp"
 #include "engine/config.hpp"
 #include "hydro/reference_integrator.hpp"
 #include "scenes/document.hpp"
@@ -27,6 +28,12 @@ struct Scene {
   bool write_events = true;
   // Files the scene refers to (absolute), so an output folder can carry copies of them.
   std::vector<std::filesystem::path> referenced_files;
+  // ship.hull.kind mesh: the imported mesh_file in the body frame (x forward, y starboard, z down, m, origin
+  // at G), for drawing; empty for a generated hull. (The collision mesh is config.ship.collision_mesh_B.)
+  assets::TriangleMesh hull_mesh_B;
+  // Findings that do not stop the run (the mesh import's extent, topology and hydrostatics checks), each
+  // naming its key; the runner carries them into RunReport::warnings.
+  std::vector<std::string> warnings;
 };
 
 // Parses, validates (schema and cross-key consistency) and converts a scene. Every error of the file is
