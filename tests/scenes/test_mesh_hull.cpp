@@ -219,6 +219,15 @@ TEST(MeshHull, ConvexDecompositionNeedsACoarseCollisionMesh) {
   EXPECT_LE(decomposed.config.ship.collision_mesh_B.triangles.size(), 1200u);
   EXPECT_EQ(decomposed.hull_mesh_B.triangles.size(), fine);  // still drawn at full resolution
   EXPECT_EQ(decomposed.referenced_files.size(), 2u);
+
+  // A generated hull decomposes its coarse version (476 triangles for the default tanker), not the fine one.
+  const scenes::Scene generated =
+      scenes::parse_scene("format: 1\nship:\n  hull:\n    collision_shape: convex_decomposition\n",
+                          "generated.yaml", scenes_test::source_dir() / "scenes");
+  EXPECT_EQ(generated.config.ship.collision_shape.kind, engine::CollisionShapeKind::kConvexDecomposition);
+  EXPECT_GT(generated.config.ship.collision_mesh_B.triangles.size(), 200u);
+  EXPECT_LE(generated.config.ship.collision_mesh_B.triangles.size(), 1200u);
+  EXPECT_TRUE(generated.hull_mesh_B.vertices_m.empty());
 }
 
 // Mesh files belong to kind mesh: on a generated hull they are errors at their key.
