@@ -226,9 +226,14 @@ int main(int argc, char** argv) {
       std::printf("(the renderer culls the hull's back faces: the same bare pass culled takes %.2f ms)\n",
                   r.at("floor/hull50k_culled"));
     }
+    // The strict comparison is against the culled pass, the one the renderer's hull pass does.
+    const double culled_floor =
+        r.count("floor/hull50k_culled") ? r.at("floor/empty") + r.at("floor/hull50k_culled") : floor;
     for (const auto& [name, ms] : r) {
       if (name.rfind("demo/", 0) == 0)
-        std::printf("%-22s %8.2f ms  ratio %.2f\n", name.c_str(), ms, ms / floor);
+        std::printf("%-22s %8.2f ms  ratio %.2f (two-sided floor)  %.2f (culled floor: %s 1.5)\n",
+                    name.c_str(), ms, ms / floor, ms / culled_floor,
+                    ms / culled_floor <= 1.5 ? "within" : "OVER");
     }
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
@@ -12,6 +13,7 @@
 #include <memory>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -227,6 +229,136 @@ long long declared_triangle_count(const std::filesystem::path& path) {
   return -1;
 }
 
+// Assimp 5.2's PLY reader crashes or loops for ever on some malformed headers (tests/fuzz/regressions/mesh):
+// the header is checked here first, strictly (PLY 1.0: Turk's format description), together with the least
+// data size it implies. Throws MeshFileError naming the line and what was expected.
+static void check_ply_header(const std::filesystem::path& path) {
+  constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(kMaxHeaderBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto fail = [&](int line, const std::string& what) {
+    return MeshFileError("mesh file " + quoted(path) + ": not a valid PLY file: line " +
+                         std::to_string(line) + ": " + what);
+  };
+  const auto scalar_size = [](const std::string& type) -> int {
+    static const std::pair<const char*, int> kTypes[] = {
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    for (const auto& [name, size] : kTypes) {
+      if (type == name) return size;
+    }
+    return 0;
+  };
+  const auto is_integer_type = [](const std::string& type) {
+    return type != "float" && type != "float32" && type != "double" && type != "float64";
+  };
+  bool binary = false;
+  long long element_rows = 0;      // ascii: one line per element row at least
+  long long least_data_bytes = 0;  // binary: fixed-size properties and list counts
+  long long vertex_count = -1;
+  int vertex_xyz = 0;
+  std::string current_element;
+  long long current_count = 0;
+  std::size_t at = 0;
+  int line_number = 0;
+  bool ended = false;
+  while (!ended) {
+    const std::size_t end = head.find('\n', at);
+    if (end == std::string::npos) {
+      throw fail(line_number + 1, "no end_header in the first " + std::to_string(kMaxHeaderBytes) + " bytes");
+    }
+    std::string line = head.substr(at, end - at);
+    at = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    for (const char c : line) {
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+        throw fail(line_number, "control byte in the header");
+    }
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (line_number == 1) {
+      if (line != "ply") throw fail(1, "expected 'ply'");
+      continue;
+    }
+    if (line_number == 2) {
+      if (w.size() != 3 || w[0] != "format" || w[2] != "1.0" ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
+        throw fail(2, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      }
+      binary = w[1] != "ascii";
+      continue;
+    }
+    if (w.empty()) continue;
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header" && w.size() == 1) {
+      ended = true;
+    } else if (w[0] == "element") {
+      char* tail = nullptr;
+      const long long count = w.size() == 3 ? std::strtoll(w[2].c_str(), &tail, 10) : -1;
+      if (w.size() != 3 || tail == nullptr || *tail != '\0' || count < 0 || count > 2'000'000'000LL) {
+        throw fail(line_number, "expected 'element NAME COUNT' with 0 <= COUNT <= 2e9");
+      }
+      current_element = w[1];
+      current_count = count;
+      element_rows += count;
+      if (current_element == "vertex") vertex_count = count;
+    } else if (w[0] == "property") {
+      if (current_element.empty()) throw fail(line_number, "a property before any element");
+      if (w.size() == 5 && w[1] == "list") {
+        if (scalar_size(w[2]) == 0 || !is_integer_type(w[2]) || scalar_size(w[3]) == 0 ||
+            !is_integer_type(w[3])) {
+          throw fail(line_number, "expected 'property list COUNT_TYPE INDEX_TYPE NAME' with integer types");
+        }
+        least_data_bytes += current_count * scalar_size(w[2]);
+      } else if (w.size() == 3 && scalar_size(w[1]) != 0) {
+        least_data_bytes += current_count * scalar_size(w[1]);
+        if (current_element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z")) ++vertex_xyz;
+      } else {
+        throw fail(line_number,
+                   "expected 'property TYPE NAME' or 'property list COUNT_TYPE INDEX_TYPE NAME'");
+      }
+    } else {
+      throw fail(line_number,
+                 "unknown header keyword '" + w[0] + "' (expected element, property, comment or end_header)");
+    }
+  }
+  if (vertex_count <= 0 || vertex_xyz != 3) {
+    throw fail(line_number, "the header declares no 'element vertex' with properties x, y and z");
+  }
+  std::error_code ec;
+  const auto file_bytes = static_cast<long long>(std::filesystem::file_size(path, ec));
+  const long long data_bytes = file_bytes - static_cast<long long>(at);
+  if (binary && data_bytes < least_data_bytes) {
+    throw MeshFileError("mesh file " + quoted(path) + " is truncated: its PLY header declares at least " +
+                        std::to_string(least_data_bytes) + " bytes of data, the file has " +
+                        std::to_string(data_bytes));
+  }
+  if (!binary) {
+    const std::string text = read_all(path);
+    long long rows = 0;
+    bool blank = true;
+    for (std::size_t k = at; k < text.size(); ++k) {
+      if (text[k] == '\n') {
+        if (!blank) ++rows;
+        blank = true;
+      } else if (!std::isspace(static_cast<unsigned char>(text[k]))) {
+        blank = false;
+      }
+    }
+    if (!blank) ++rows;
+    if (rows < element_rows) {
+      throw MeshFileError("mesh file " + quoted(path) + " is truncated: its PLY header declares " +
+                          std::to_string(element_rows) + " rows of data, the file has " +
+                          std::to_string(rows));
+    }
+  }
+}
+
 ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -252,6 +384,8 @@ ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions&
                          "--max-triangles)");
   };
   if (declared > static_cast<long long>(options.max_triangles)) throw too_many(declared);
+
+  if (lower(path.extension().string()) == ".ply") check_ply_header(path);
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

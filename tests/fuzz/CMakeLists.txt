@@ -41,9 +41,13 @@ set(_fuzz_flags -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno
 add_library(fuzz_parsers STATIC
   ${SHIPSIM_ROOT}/hydro/src/csv.cpp
   ${SHIPSIM_ROOT}/hydro/src/derivatives.cpp
+  ${SHIPSIM_ROOT}/hydro/src/nasu_hull.cpp
   ${SHIPSIM_ROOT}/hydro/src/nomoto.cpp
   ${SHIPSIM_ROOT}/hydro/src/reference_integrator.cpp
   ${SHIPSIM_ROOT}/hydro/src/wall_effect.cpp
+  ${SHIPSIM_ROOT}/assets/src/hull_asset.cpp
+  ${SHIPSIM_ROOT}/assets/src/hull_generator.cpp
+  ${SHIPSIM_ROOT}/assets/src/hydrostatics.cpp
   ${SHIPSIM_ROOT}/assets/src/mesh_io.cpp
   ${SHIPSIM_ROOT}/assets/src/mesh_checks.cpp
   ${SHIPSIM_ROOT}/scenes/src/diagnostics.cpp

@@ -18,12 +18,16 @@ shipsim_warnings(test_fuzz_replay)
 set(_fuzz_env "LSAN_OPTIONS=suppressions=${_fuzz_dir}/lsan.supp:print_suppressions=0")
 gtest_discover_tests(test_fuzz_replay DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_fuzz_env}")
 
-set(SHIPSIM_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the fuzz_smoke test")
+set(SHIPSIM_FUZZ_SMOKE_SECONDS 60 CACHE STRING "Upper bound in seconds of each fuzz target in the fuzz_smoke test")
 set(SHIPSIM_FUZZ_SMOKE_TARGETS "csv;scene;mesh" CACHE STRING "Fuzz targets the fuzz_smoke test runs")
 add_test(NAME fuzz_smoke
          COMMAND ${_fuzz_dir}/smoke.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-smoke
                  ${SHIPSIM_FUZZ_SMOKE_SECONDS} ${SHIPSIM_FUZZ_SMOKE_TARGETS})
-set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS fuzz)
+# Each target's executions are capped so the run is reproducible (fixed seed): CI fuzzes exactly the inputs a
+# developer's run did; the seconds are only a bound for a slow machine. Longer runs: scripts/fuzz.
+set(SHIPSIM_FUZZ_SMOKE_RUNS "csv:40000,scene:5000,mesh:150" CACHE STRING "Executions per target in fuzz_smoke")
+set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS fuzz
+                                           ENVIRONMENT "SHIPSIM_FUZZ_RUNS=${SHIPSIM_FUZZ_SMOKE_RUNS}")
 
 # Malformed inputs: each row is file, shipsim arguments (F = the file), expected exit code, message substring.
 file(STRINGS ${_fuzz_dir}/malformed/expected.tsv _malformed_rows ENCODING UTF-8)

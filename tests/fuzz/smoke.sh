@@ -5,6 +5,8 @@
 # the libFuzzer targets and runs each for SECONDS (fixed seed, the seed corpora, a fresh working corpus),
 # failing on any crash, leak, sanitizer report, timeout or out-of-memory. Exits 77 (CTest: skipped) when
 # clang++ or libFuzzer (Debian: libclang-rt-14-dev) is missing.
+# SHIPSIM_FUZZ_RUNS="csv:N,scene:N,mesh:N" also caps each target at N executions: with the fixed seed that makes
+# the run reproducible (the same inputs on every machine, SECONDS only a safety bound), as the CTest test does.
 set -uo pipefail
 src=${1:?usage: smoke.sh SOURCE_DIR BUILD_DIR SECONDS [TARGET...]}
 build=${2:?}
@@ -68,7 +70,11 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "$src/tests/fuzz/$t.dict" ] && dict=(-dict="$src/tests/fuzz/$t.dict")
   log="$build/fuzz_$t.log"
-  "$build/fuzz_$t" -seed=1 -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  runs_cap=()
+  for entry in ${SHIPSIM_FUZZ_RUNS//,/ }; do
+    [ "${entry%%:*}" = "$t" ] && runs_cap=(-runs="${entry#*:}")
+  done
+  "$build/fuzz_$t" -seed=1 "${runs_cap[@]}" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 "${dict[@]}" -artifact_prefix="$artifacts/" "$work" "${seeds[@]}" > "$log" 2>&1
   rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
