@@ -262,6 +262,11 @@ static void check_ply_header(const std::filesystem::path& path) {
   int vertex_xyz = 0;
   std::string current_element;
   long long current_count = 0;
+  struct ElementLayout {
+    long long count = 0;
+    std::vector<bool> is_list;  // one entry per property
+  };
+  std::vector<ElementLayout> layouts;
   std::size_t at = 0;
   int line_number = 0;
   bool ended = false;
@@ -305,6 +310,7 @@ static void check_ply_header(const std::filesystem::path& path) {
       }
       current_element = w[1];
       current_count = count;
+      layouts.push_back({count, {}});
       element_rows += count;
       if (current_element == "vertex") vertex_count = count;
     } else if (w[0] == "property") {
@@ -315,8 +321,10 @@ static void check_ply_header(const std::filesystem::path& path) {
           throw fail(line_number, "expected 'property list COUNT_TYPE INDEX_TYPE NAME' with integer types");
         }
         least_data_bytes += current_count * scalar_size(w[2]);
+        layouts.back().is_list.push_back(true);
       } else if (w.size() == 3 && scalar_size(w[1]) != 0) {
         least_data_bytes += current_count * scalar_size(w[1]);
+        layouts.back().is_list.push_back(false);
         if (current_element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z")) ++vertex_xyz;
       } else {
         throw fail(line_number,
@@ -339,22 +347,54 @@ static void check_ply_header(const std::filesystem::path& path) {
                         std::to_string(data_bytes));
   }
   if (!binary) {
+    // ASCII body: every row of every element holds numbers only, as many as its properties say (a list: its
+    // count, then that many values). assimp aborts on a stray word or a short row.
     const std::string text = read_all(path);
-    long long rows = 0;
-    bool blank = true;
-    for (std::size_t k = at; k < text.size(); ++k) {
-      if (text[k] == '\n') {
-        if (!blank) ++rows;
-        blank = true;
-      } else if (!std::isspace(static_cast<unsigned char>(text[k]))) {
-        blank = false;
+    std::size_t pos = at;
+    int data_line = line_number;
+    const auto next_row = [&](std::vector<std::string>& tokens) {
+      tokens.clear();
+      while (pos < text.size() && tokens.empty()) {
+        std::size_t end_of_line = text.find('\n', pos);
+        if (end_of_line == std::string::npos) end_of_line = text.size();
+        std::istringstream words(text.substr(pos, end_of_line - pos));
+        for (std::string word; words >> word;) tokens.push_back(word);
+        pos = end_of_line + 1;
+        ++data_line;
       }
-    }
-    if (!blank) ++rows;
-    if (rows < element_rows) {
-      throw MeshFileError("mesh file " + quoted(path) + " is truncated: its PLY header declares " +
-                          std::to_string(element_rows) + " rows of data, the file has " +
-                          std::to_string(rows));
+      return !tokens.empty();
+    };
+    const auto is_number = [](const std::string& token) {
+      char* tail = nullptr;
+      const double value = std::strtod(token.c_str(), &tail);
+      return tail != token.c_str() && *tail == '\0' && std::isfinite(value);
+    };
+    std::vector<std::string> tokens;
+    for (const ElementLayout& layout : layouts) {
+      for (long long row = 0; row < layout.count; ++row) {
+        if (!next_row(tokens)) {
+          throw MeshFileError("mesh file " + quoted(path) + " is truncated: its PLY header declares " +
+                              std::to_string(element_rows) + " rows of data, the file ends at line " +
+                              std::to_string(data_line));
+        }
+        std::size_t used = 0;
+        for (const bool list : layout.is_list) {
+          if (used >= tokens.size()) throw fail(data_line, "a data row has fewer values than its properties");
+          if (!is_number(tokens[used])) throw fail(data_line, "'" + tokens[used] + "' is not a number");
+          if (list) {
+            const double n = std::strtod(tokens[used].c_str(), nullptr);
+            if (n < 0 || n > 1e6 || n != std::floor(n)) throw fail(data_line, "a list count must be 0..1e6");
+            used += 1 + static_cast<std::size_t>(n);
+            if (used > tokens.size()) throw fail(data_line, "a list is shorter than its count");
+          } else {
+            ++used;
+          }
+        }
+        if (used != tokens.size()) throw fail(data_line, "a data row has more values than its properties");
+        for (std::size_t k = 0; k < used; ++k) {
+          if (!is_number(tokens[k])) throw fail(data_line, "'" + tokens[k] + "' is not a number");
+        }
+      }
     }
   }
 }

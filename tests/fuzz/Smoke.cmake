@@ -25,7 +25,7 @@ add_test(NAME fuzz_smoke
                  ${SHIPSIM_FUZZ_SMOKE_SECONDS} ${SHIPSIM_FUZZ_SMOKE_TARGETS})
 # Each target's executions are capped so the run is reproducible (fixed seed): CI fuzzes exactly the inputs a
 # developer's run did; the seconds are only a bound for a slow machine. Longer runs: scripts/fuzz.
-set(SHIPSIM_FUZZ_SMOKE_RUNS "csv:40000,scene:5000,mesh:150" CACHE STRING "Executions per target in fuzz_smoke")
+set(SHIPSIM_FUZZ_SMOKE_RUNS "csv:40000,scene:5000,mesh:1500" CACHE STRING "Executions per target in fuzz_smoke")
 set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS fuzz
                                            ENVIRONMENT "SHIPSIM_FUZZ_RUNS=${SHIPSIM_FUZZ_SMOKE_RUNS}")
 
