@@ -105,14 +105,7 @@ render::RunHistory history_for(const scenes::Scene& scene) {
     history.hull.draft_m = ship.d_m;
     return history;
   }
-  hydro::NasuHullParticulars particulars;
-  particulars.length_pp_m = ship.L_m;
-  particulars.breadth_m = ship.B_m;
-  particulars.depth_m = ship.D_m;
-  particulars.draft_m = ship.d_m;
-  particulars.block_coefficient = ship.Cb;
-  particulars.waterplane_coefficient = ship.Cw;
-  particulars.midship_coefficient = ship.Cm;
+  const hydro::NasuHullParticulars particulars = engine::hull_particulars(ship);
   const assets::GeneratedHull hull = assets::generate_hull(particulars);
   const assets::TriangleMesh hull_B =
       assets::to_body_frame(hull.mesh_H, Eigen::Vector3d(0.0, 0.0, ship.d_m - ship.KG_m));

@@ -87,14 +87,7 @@ void convert_hull(Scene& scene, Checks& checks) {
     }
     if (decomposition && ship.L_m > 0 && ship.B_m > 0 && ship.d_m > 0 && ship.D_m >= ship.d_m) {
       // The generated hull at full resolution is too fine for HACD: decompose its coarse version.
-      hydro::NasuHullParticulars particulars;
-      particulars.length_pp_m = ship.L_m;
-      particulars.breadth_m = ship.B_m;
-      particulars.depth_m = ship.D_m;
-      particulars.draft_m = ship.d_m;
-      particulars.block_coefficient = ship.Cb;
-      particulars.waterplane_coefficient = ship.Cw;
-      particulars.midship_coefficient = ship.Cm;
+      const hydro::NasuHullParticulars particulars = engine::hull_particulars(ship);
       try {
         const assets::GeneratedHull coarse =
             assets::generate_hull(particulars, assets::coarse_hull_options());

@@ -18,14 +18,7 @@ using engine_test::kL_m;
 
 // A coarse Nasu hull of the ship's particulars (assets' generator), moved to the body frame at G.
 assets::TriangleMesh tanker_mesh_B(const engine::ShipConfig& ship) {
-  hydro::NasuHullParticulars particulars;
-  particulars.length_pp_m = ship.L_m;
-  particulars.breadth_m = ship.B_m;
-  particulars.depth_m = ship.D_m;
-  particulars.draft_m = ship.d_m;
-  particulars.block_coefficient = ship.Cb;
-  particulars.waterplane_coefficient = ship.Cw;
-  particulars.midship_coefficient = ship.Cm;
+  const hydro::NasuHullParticulars particulars = engine::hull_particulars(ship);
   const assets::GeneratedHull hull = assets::generate_hull(particulars, assets::coarse_hull_options());
   return assets::to_body_frame(hull.mesh_H, Eigen::Vector3d(0, 0, ship.d_m - ship.KG_m));
 }

@@ -16,6 +16,7 @@
 #include "engine/hull_shape.hpp"
 #include "engine/rudder.hpp"
 #include "hydro/derivatives.hpp"
+#include "hydro/nasu_hull.hpp"
 #include "hydro/units.hpp"
 
 namespace engine {
@@ -153,6 +154,19 @@ struct ShipConfig {
   double friction = 0.3;     // Coulomb friction of the hull against banks and bed (-)
   double restitution = 0.0;  // (-)
 };
+
+// The particulars of the ship's generated (Nasu) hull form, for the hull mesh generator.
+inline hydro::NasuHullParticulars hull_particulars(const ShipConfig& ship) {
+  hydro::NasuHullParticulars particulars;
+  particulars.length_pp_m = ship.L_m;
+  particulars.breadth_m = ship.B_m;
+  particulars.depth_m = ship.D_m;
+  particulars.draft_m = ship.d_m;
+  particulars.block_coefficient = ship.Cb;
+  particulars.waterplane_coefficient = ship.Cw;
+  particulars.midship_coefficient = ship.Cm;
+  return particulars;
+}
 
 // ---------------------------------------------------------------------------------------------------------
 // Initial state, run, recorder
