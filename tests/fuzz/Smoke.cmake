@@ -19,7 +19,9 @@ set(_fuzz_env "LSAN_OPTIONS=suppressions=${_fuzz_dir}/lsan.supp:print_suppressio
 gtest_discover_tests(test_fuzz_replay DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_fuzz_env}")
 
 set(SHIPSIM_FUZZ_SMOKE_SECONDS 60 CACHE STRING "Upper bound in seconds of each fuzz target in the fuzz_smoke test")
-set(SHIPSIM_FUZZ_SMOKE_TARGETS "csv;scene;mesh" CACHE STRING "Fuzz targets the fuzz_smoke test runs")
+# fuzz_mesh is left out: assimp's own asserts abort on valid-but-degenerate files (regressions/open/README.md),
+# which no pre-check can exclude, so it would make CI fail at random. scripts/fuzz mesh SECONDS runs it.
+set(SHIPSIM_FUZZ_SMOKE_TARGETS "csv;scene" CACHE STRING "Fuzz targets the fuzz_smoke test runs")
 add_test(NAME fuzz_smoke
          COMMAND ${_fuzz_dir}/smoke.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-smoke
                  ${SHIPSIM_FUZZ_SMOKE_SECONDS} ${SHIPSIM_FUZZ_SMOKE_TARGETS})
