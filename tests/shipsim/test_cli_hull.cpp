@@ -3,8 +3,10 @@
 // (volume C_b L B d, waterplane area C_w L B), re-reads each exported file with --in (the same volume), and
 // checks exit code 2 with the offending option or file named for bad input.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "cli.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -15,30 +17,12 @@
 
 namespace {
 
-const std::string kShipsim = SHIPSIM_EXE;
-
 // The tanker preset's particulars (cmd_hull.cpp's usage text, assets::preset_particulars("tanker")).
 constexpr double kL_m = 300.0, kB_m = 50.0, kd_m = 19.0;
 constexpr double kCb = 0.82, kCw = 0.90;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout, and stderr when asked for
-};
-
-// Runs "shipsim ARGS"; stderr joins stdout only when merge_stderr (so JSON stays parseable).
-CliRun run_shipsim(const std::string& arguments, bool merge_stderr = false) {
-  const std::string command = "'" + kShipsim + "' " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t count = 0;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, count);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using shipsim_test::CliRun;
+using shipsim_test::run_shipsim;
 
 // A folder of this process's own (tests may run in parallel under CTest).
 class CliHull : public ::testing::Test {

@@ -1,7 +1,9 @@
 // `shipsim kappa` end to end: runs the built executable and checks its JSON for Nasu's worked example
 // (fig. 3-7), the fleet summary line over the thesis' 22 car ferries, and exit code 2 on bad input.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
+#include "cli.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,28 +16,11 @@
 
 namespace {
 
-const std::string kShipsim = SHIPSIM_EXE;
 const std::string kFerries = std::string(SHIPSIM_HYDRO_DATA_DIR) + "/nasu_car_ferries.csv";
 constexpr double kPi = 3.14159265358979323846;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout, and stderr when asked for
-};
-
-// Runs "shipsim ARGS"; stderr joins stdout only when merge_stderr (so JSON stays parseable).
-CliRun run_shipsim(const std::string& arguments, bool merge_stderr = false) {
-  const std::string command = "'" + kShipsim + "' " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t count = 0;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, count);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using shipsim_test::CliRun;
+using shipsim_test::run_shipsim;
 
 std::string last_line(const std::string& text) {
   std::string line, last;

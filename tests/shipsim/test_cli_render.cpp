@@ -1,8 +1,10 @@
 // `shipsim run --render` and `shipsim render` end to end: a short run rendered headless to PNG frames, an MP4
 // (checked with ffprobe) and a poster; the frame count follows from duration, speed-up and frame rate.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "cli.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +16,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kShipsim = SHIPSIM_EXE;
 
 // Joins pieces into one command line (appending avoids GCC 12's false -Wrestrict on "literal" + string).
 std::string join(std::initializer_list<std::string_view> pieces) {
@@ -25,27 +26,11 @@ std::string join(std::initializer_list<std::string_view> pieces) {
 
 std::string shell_quoted(const fs::path& path) { return join({"'", path.string(), "'"}); }
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
+using shipsim_test::CliRun;
 
-CliRun run_command(const std::string& command) {
-  CliRun run;
-  const std::string line = join({command, " 2>&1"});
-  FILE* pipe = popen(line.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t count = 0;
-  while ((count = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, count);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+CliRun run_command(const std::string& command) { return shipsim_test::run_command(command, true); }
 
-CliRun run_shipsim(const std::string& arguments) {
-  return run_command(join({shell_quoted(kShipsim), " ", arguments}));
-}
+CliRun run_shipsim(const std::string& arguments) { return shipsim_test::run_shipsim(arguments, true); }
 
 // Width and height from a PNG's IHDR chunk.
 std::pair<int, int> png_size(const fs::path& path) {
