@@ -100,7 +100,8 @@ double CsvTable::number(std::size_t row, std::size_t column) const {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE) {
+  // ERANGE with a tiny result is an underflow (1e-400 reads as 0 or a subnormal): accepted; overflow is not.
+  if (end != text.c_str() + text.size() || (errno == ERANGE && std::fabs(value) > 1.0)) {
     throw CsvError(where() + ": expected a number, got '" + text + "'");
   }
   if (!std::isfinite(value)) throw CsvError(where() + ": expected a finite number, got '" + text + "'");

@@ -26,6 +26,8 @@ TEST(Csv, ErrorsNameFileLineAndColumn) {
   EXPECT_THROW((void)CsvTable::parse("# only comments\n", "empty.csv"), CsvError);
   EXPECT_THROW((void)CsvTable::parse("a\nnan\n", "nan.csv").number(0, 0), CsvError);
   EXPECT_THROW((void)CsvTable::read_file("/nonexistent/file.csv"), CsvError);
+  EXPECT_THROW((void)CsvTable::parse("a\n1e400\n", "overflow.csv").number(0, 0), CsvError);
+  EXPECT_EQ(CsvTable::parse("a\n1e-400\n", "underflow.csv").number(0, 0), 0.0);  // underflow reads as zero
 }
 
 }  // namespace
