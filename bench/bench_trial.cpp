@@ -40,6 +40,7 @@
 #include "hydro/reference_integrator.hpp"
 #include "hydro/units.hpp"
 #include "scenes/scene.hpp"
+#include "scenes/trial.hpp"
 
 namespace {
 
@@ -56,30 +57,13 @@ engine::ScenarioConfig trial_config(int step_divisor) {
   const double step_s = base.config.run.time_step_s / step_divisor;
   char step_text[64];
   std::snprintf(step_text, sizeof step_text, "%.17g", step_s);
-  std::vector<scenes::Override> o;
+  std::vector<scenes::Override> o = scenes::trial_overrides(base, false, kTrialDuration_s, "bench_trial");
+  // The step divided, and a sample every (divided) step.
+  std::erase_if(o, [](const scenes::Override& x) { return x.key_path == "outputs.interval_s"; });
   const auto add = [&](const std::string& key, const std::string& value) {
     o.push_back({key, value, "bench_trial"});
   };
-  add("canal.centreline", "[]");
-  add("canal.length_m", "60000");
-  add("canal.width_m", "30000");
-  add("canal.depth_over_draft", "30");
-  add("canal.bank_slope", "0");
-  add("canal.berm_width_m", "0");
-  add("canal.wall_effect.enabled", "false");
-  add("canal.start_heading_deg", "0");
-  add("initial.station_m", "20000");
-  add("initial.offset_m", "0");
-  add("initial.heading_deg", "0");
-  add("initial.yaw_rate_deg_s", "0");
-  add("initial.rudder_deg", "0");
-  add("run.engine", "bullet");
-  add("run.duration_s", "1000");
   add("run.time_step_s", step_text);
-  add("run.stop.at_limit_line", "false");
-  add("run.stop.max_yaw_rate_deg_s", "0");
-  add("run.stop.max_distance_m", "0");
-  add("run.stop.at_canal_end", "false");
   add("outputs.interval_s", step_text);
   add("control.controller", "fixed");
   add("control.rudder_deg", "35");

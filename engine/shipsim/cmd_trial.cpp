@@ -18,6 +18,7 @@
 #include "hydro/units.hpp"
 #include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
+#include "scenes/trial.hpp"
 
 namespace {
 
@@ -28,39 +29,6 @@ std::string number_text(double value) {
   out.precision(12);
   out << value;
   return out.str();
-}
-
-// Overrides that put the ship in deep open water, straight ahead, with every stop condition but time off.
-std::vector<scenes::Override> trial_overrides(const scenes::Scene& scene, bool keep_canal,
-                                              double duration_s) {
-  std::vector<scenes::Override> o;
-  const auto add = [&](const std::string& key, const std::string& value) {
-    o.push_back({key, value, "trial"});
-  };
-  if (!keep_canal) {
-    add("canal.centreline", "[]");
-    add("canal.length_m", "60000");
-    add("canal.width_m", "30000");
-    add("canal.depth_over_draft", "30");
-    add("canal.bank_slope", "0");
-    add("canal.berm_width_m", "0");
-    add("canal.wall_effect.enabled", "false");
-    add("canal.start_heading_deg", "0");
-    add("initial.station_m", "20000");
-    add("initial.offset_m", "0");
-  }
-  add("initial.heading_deg", "0");
-  add("initial.yaw_rate_deg_s", "0");
-  add("initial.rudder_deg", "0");
-  add("run.engine", "bullet");
-  add("run.duration_s", number_text(duration_s));
-  add("run.stop.at_limit_line", "false");
-  add("run.stop.max_yaw_rate_deg_s", "0");
-  add("run.stop.max_distance_m", "0");
-  add("run.stop.at_canal_end", "false");
-  add("outputs.interval_s", scene.document.text("run.time_step_s"));
-  add("outputs.timeseries", "true");
-  return o;
 }
 
 struct Track {
@@ -170,7 +138,7 @@ int run_trial(const std::vector<std::string>& arguments) {
       const double duration_s = std::min(6000.0, 4 * 2 * hydro::kPi * L / V + 300);
       Json sides = Json::object();
       for (const double sign : {1.0, -1.0}) {
-        auto overrides = trial_overrides(scene, keep_canal, duration_s);
+        auto overrides = scenes::trial_overrides(scene, keep_canal, duration_s);
         overrides.push_back({"control.controller", "fixed", "trial"});
         overrides.push_back({"control.rudder_deg", number_text(sign * max_rudder_deg), "trial"});
         overrides.push_back({"control.max_command_deg", number_text(max_rudder_deg), "trial"});
@@ -200,7 +168,7 @@ int run_trial(const std::vector<std::string>& arguments) {
       }
       out["turning"] = sides;
       // Initial turning ability: 10 deg rudder; distance travelled until 10 deg of heading change <= 2.5 L.
-      auto overrides = trial_overrides(scene, keep_canal, std::min(3000.0, 20 * L / V));
+      auto overrides = scenes::trial_overrides(scene, keep_canal, std::min(3000.0, 20 * L / V));
       overrides.push_back({"control.controller", "fixed", "trial"});
       overrides.push_back({"control.rudder_deg", "10", "trial"});
       const Track track = run_track(file, overrides);
@@ -229,7 +197,7 @@ int run_trial(const std::vector<std::string>& arguments) {
                       ", rudder_deg: " + number_text(d) + "}";
           }
           points += "]";
-          auto overrides = trial_overrides(scene, keep_canal, duration_s);
+          auto overrides = scenes::trial_overrides(scene, keep_canal, duration_s);
           overrides.push_back({"control.controller", "scheduled", "trial"});
           overrides.push_back({"control.schedule.interpolation", "step", "trial"});
           overrides.push_back({"control.schedule.points", points, "trial"});
