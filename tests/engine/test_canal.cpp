@@ -15,6 +15,23 @@
 
 namespace {
 
+// A 2 m, 100 kg test cube for the Bullet tests: placed at `start` (earth frame), never deactivated.
+struct TestBox {
+  explicit TestBox(const btTransform& start)
+      : motion(start),
+        body(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia_of(shape))) {
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+  static btVector3 inertia_of(btBoxShape& box_shape) {
+    btVector3 inertia(0, 0, 0);
+    box_shape.calculateLocalInertia(100.0, inertia);
+    return inertia;
+  }
+  btBoxShape shape{btVector3(1.0, 1.0, 1.0)};
+  btDefaultMotionState motion;
+  btRigidBody body;
+};
+
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
@@ -354,15 +371,11 @@ TEST(CanalBodies, BoxRestsOnBedAndHitsStarboardBank) {
   world.setGravity(btVector3(0, 0, 9.81));
   bodies.add_to_world(world);
 
-  btBoxShape shape(btVector3(1.0, 1.0, 1.0));
-  btVector3 inertia(0, 0, 0);
-  shape.calculateLocalInertia(100.0, inertia);
   btTransform start;
   start.setIdentity();
   start.setOrigin(btVector3(250.0, 10.0, 5.0));
-  btDefaultMotionState motion(start);
-  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia));
-  box.setActivationState(DISABLE_DEACTIVATION);
+  TestBox test_box(start);
+  btRigidBody& box = test_box.body;
   world.addRigidBody(&box);
 
   auto touching = [&](engine::CanalPart part) {
@@ -420,16 +433,12 @@ TEST(CanalBodies, BoxStopsAtOuterBankOfArc) {
   const double s0 = 1000.0 * 15.0 * kDeg;
   const Eigen::Vector2d p0 = canal.point_at_m(s0, 0.0);
   const double heading = canal.axis_heading_rad(s0);
-  btBoxShape shape(btVector3(1.0, 1.0, 1.0));
-  btVector3 inertia(0, 0, 0);
-  shape.calculateLocalInertia(100.0, inertia);
   btTransform start;
   start.setIdentity();
   start.setOrigin(btVector3(p0.x(), p0.y(), 18.9));
   start.setRotation(btQuaternion(btVector3(0, 0, 1), heading));
-  btDefaultMotionState motion(start);
-  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia));
-  box.setActivationState(DISABLE_DEACTIVATION);
+  TestBox test_box(start);
+  btRigidBody& box = test_box.body;
   box.setAngularFactor(btVector3(0, 0, 0));  // keep it square to the wall
   world.addRigidBody(&box);
   const Eigen::Vector2d to_port = -Eigen::Vector2d(-std::sin(heading), std::cos(heading));
@@ -472,15 +481,11 @@ TEST(CanalBodies, BoxRestsOnBerm) {
   engine::CanalBodies bodies(canal);
   bodies.add_to_world(world);
   EXPECT_EQ(bodies.piece_count(engine::CanalPart::starboard_bank), 2);
-  btBoxShape shape(btVector3(1.0, 1.0, 1.0));
-  btVector3 inertia(0, 0, 0);
-  shape.calculateLocalInertia(100.0, inertia);
   btTransform start;
   start.setIdentity();
   start.setOrigin(btVector3(200.0, 104.0, 3.0));
-  btDefaultMotionState motion(start);
-  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(100.0, &motion, &shape, inertia));
-  box.setActivationState(DISABLE_DEACTIVATION);
+  TestBox test_box(start);
+  btRigidBody& box = test_box.body;
   world.addRigidBody(&box);
   for (int k = 0; k < 600; ++k) world.stepSimulation(1.0 / 120.0, 1, 1.0 / 120.0);
   const btVector3 g = box.getWorldTransform().getOrigin();
