@@ -632,6 +632,17 @@ std::string resolved_yaml(const Scene& scene,
     for (std::size_t i = 0; i + 1 < segments.size(); ++i) node.reset(YAML::Node(node[segments[i].name]));
     node[segments.back().name] = replacement;
   }
+  // Defaults that only apply when another key is absent are left out where it is present, so that the
+  // resolved scene loads again (as `shipsim render` and replays load it): a centreline canal's length_m and
+  // a given kappa's estimator.
+  const Document& d = scene.document;
+  if (!scene.config.canal.segments.empty() && !d.was_given("canal.length_m"))
+    tree["canal"].remove("length_m");
+  if ((d.has("ship.roll.kappa_m") || d.has("ship.roll.kappa_B")) &&
+      !d.was_given("ship.roll.kappa_estimator")) {
+    YAML::Node roll = tree["ship"]["roll"];
+    roll.remove("kappa_estimator");
+  }
   return "# Resolved scene: every key of format 1 with its default filled in.\n# Source: " +
          scene.document.source_name + "\n" + emit_yaml(tree);
 }

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 
 #include "hydro/units.hpp"
 #include "scenes/scene.hpp"
@@ -183,6 +185,36 @@ TEST(Resolved, EveryDefaultIsFilledAndItRoundTrips) {
   const auto again = scenes::parse_scene(text, "resolved.yaml", ".");
   EXPECT_EQ(scenes::emit_yaml(again.document.resolved), scenes::emit_yaml(scene.document.resolved));
   EXPECT_EQ(again.document.given.size(), again.document.given.size());
+}
+
+// Every example scene's resolved form loads again as the same scene: `shipsim render` and replays read the
+// run folder's scene.resolved.yaml (a centreline canal's default length_m, and the default kappa estimator
+// beside a given kappa, once made it refuse to load).
+TEST(Resolved, EveryExampleSceneRoundTrips) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(scenes_test::source_dir() / "scenes")) {
+    const std::filesystem::path path = entry.path();
+    const std::string name = path.filename().string();
+    if (path.extension() != ".yaml" || name.find(".sweep.") != std::string::npos) continue;
+    SCOPED_TRACE(name);
+    const auto scene = scenes::load_scene(path);
+    const std::string text = scenes::resolved_yaml(scene);
+    std::optional<scenes::Scene> loaded;
+    try {
+      loaded = scenes::parse_scene(text, "scene.resolved.yaml", path.parent_path().string());
+    } catch (const scenes::SceneError& error) {
+      ADD_FAILURE() << name << ": the resolved scene does not load: " << error.what();
+      continue;
+    }
+    const scenes::Scene& again = *loaded;
+    // The same keys and values (the comment naming the source aside).
+    auto body = [](const std::string& yaml) { return yaml.substr(yaml.find('\n', yaml.find("# Source:"))); };
+    EXPECT_EQ(body(scenes::resolved_yaml(again)), body(text));
+    EXPECT_DOUBLE_EQ(again.config.canal.length_m, scene.config.canal.length_m);
+    EXPECT_EQ(again.config.canal.segments.size(), scene.config.canal.segments.size());
+    ++count;
+  }
+  EXPECT_GE(count, 10);
 }
 
 // A sweep override replaces the key and its alternatives (width_m -> width_B).
