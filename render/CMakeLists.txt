@@ -13,6 +13,7 @@ add_library(render STATIC
   src/sequence.cpp
   src/synthetic.cpp
   src/text.cpp
+  src/water.cpp
 )
 target_include_directories(render PUBLIC include PRIVATE src)
 target_link_libraries(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG Threads::Threads)

@@ -44,21 +44,22 @@ render::Polyline axis_parallel(const engine::CanalGeometry& canal, double offset
   return line;
 }
 
-// The water surface between the banks (earth frame, z = 0), wound so its normal points up (-z).
+// The water surface between the banks (earth frame, z = 0), wound so its normal points up (-z). Its
+// stations are the bank meshes' (canal.meshes() with the default options), so that its edges are the banks'
+// waterline also along a bend, and the renderer can draw it as a tint (render::Renderer::water_covers_canal).
 render::Mesh water_strip(const engine::CanalGeometry& canal, double half_width_m) {
   render::Mesh water;
   water.name = "water";
   water.colour = {0.15f, 0.35f, 0.55f, 0.45f};
-  const double length_m = canal.length_m();
-  const int pieces = std::max(2, static_cast<int>(std::ceil(length_m / 50.0)));
-  for (int i = 0; i <= pieces; ++i) {
-    const double s = length_m * i / pieces;
+  const std::vector<double> stations = canal.mesh_stations_m(engine::CanalMeshOptions{});
+  const auto pieces = static_cast<std::uint32_t>(stations.size() - 1);
+  for (const double s : stations) {
     for (double side : {-1.0, 1.0}) {
       const Eigen::Vector2d p = canal.point_at_m(s, side * half_width_m);
       water.positions_m.emplace_back(p.x(), p.y(), 0.0);
     }
   }
-  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(pieces); ++i) {
+  for (std::uint32_t i = 0; i < pieces; ++i) {
     const std::uint32_t a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
     water.triangles.push_back({a, c, b});
     water.triangles.push_back({b, c, d});
@@ -248,6 +249,10 @@ render::SequenceReport render_run_folder(const std::filesystem::path& run_dir,
 
   render::Renderer renderer(options.settings);
   renderer.set_run(history);
+  if (!renderer.water_covers_canal() && !options.quiet) {
+    std::cerr << "shipsim render: note: the water surface does not cover the canal's underwater faces; it is "
+                 "drawn as a blended pass (slower)\n";
+  }
   const std::vector<render::FrameState> video =
       render::resample(frames.frames, options.sequence.fps, options.sequence.speedup);
   int last_percent = -1;

@@ -69,6 +69,9 @@ void GpuMesh::upload(const std::vector<Vertex>& vertices, const std::vector<GLui
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(Vertex, under_water)));
   glBindVertexArray(0);
   index_count = static_cast<GLsizei>(indices.empty() ? vertices.size() : indices.size());
 }

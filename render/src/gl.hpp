@@ -20,6 +20,7 @@ struct Vertex {
   float position[3];
   float normal[3];
   float colour[4];
+  float under_water = 0.0f;  // 1: a corner of a static triangle below the still-water plane (its water tint)
 };
 
 // A vertex array with its buffers. Triangles (indexed) or lines (a vertex list for GL_LINES / GL_LINE_STRIP).

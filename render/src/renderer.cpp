@@ -3,22 +3,29 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "gl.hpp"
 #include "text.hpp"
+#include "water.hpp"
 
 namespace render {
 
 namespace {
 
+using detail::Footprint;
 using detail::GpuMesh;
+using detail::open_water_faces;
+using detail::split_at_waterline;
 using detail::Vertex;
+using detail::without_collinear_points;
 using Eigen::Matrix3d;
 using Eigen::Matrix4d;
 using Eigen::Vector2d;
@@ -37,35 +44,61 @@ constexpr const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_colour;
+layout(location = 3) in float a_under_water;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform int u_mode;
 uniform vec3 u_sun;       // unit vector towards the sun (renderer frame)
+uniform vec3 u_fill;      // unit vector of the fill light
 uniform vec3 u_eye;       // camera position (renderer frame)
 uniform bool u_eye_at_infinity;
 uniform vec3 u_view_dir;  // orthographic: direction the camera looks
 uniform float u_specular;
 uniform float u_alpha_scale;
 uniform bool u_blend;     // false: opaque pass, alpha written as 1 (the read-back puts the sky behind alpha < 1)
+// The water seen in front of points below the still-water plane (earth z > 0), instead of a blended pass:
+// 0 none; 1 per vertex, by a_under_water (the static meshes, split at z = 0 on upload), with the water lit
+// where the eye's ray through the vertex crosses z = 0; 2 per fragment, by v_earth_z, the one colour
+// u_water.rgb (kMeshWaterFragment: the hull).
+uniform int u_water_mode;
+uniform vec4 u_water;     // the water's colour and alpha
+uniform float u_water_specular;
 out vec4 v_colour;
 out float v_earth_z;  // earth z of the point (the renderer frame's origin is at z = 0)
+
+vec3 lit(vec3 colour, vec3 n, vec3 p, float specular) {
+  vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - p);
+  if (dot(n, to_eye) < 0.0) n = -n;
+  float diffuse = max(dot(n, u_sun), 0.0);
+  // A weak fill from the opposite side and below the horizon, so shaded sides keep their colour.
+  float fill = max(dot(n, u_fill), 0.0);
+  // pow(x, 48) as x^32 x^16: llvmpipe evaluates pow as exp2(48 log2 x), several times the cost.
+  float x = max(dot(n, normalize(u_sun + to_eye)), 0.0);
+  float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  float spec = specular * (x16 * x16) * x16;
+  return min(colour * (0.34 + 0.56 * diffuse + 0.22 * fill) + vec3(spec), vec3(1.0));
+}
+
+// The lit water where the eye's ray through p crosses the still-water plane (p itself, lifted to z = 0,
+// where the ray does not cross it in front of the eye).
+vec3 water_at(vec3 p) {
+  vec3 dir = u_eye_at_infinity ? u_view_dir : p - u_eye;
+  vec3 from = u_eye_at_infinity ? p : u_eye;
+  vec3 q = vec3(p.xy, 0.0);
+  if (dir.z > 1e-6 && (u_eye_at_infinity || u_eye.z < 0.0)) q = from + dir * (-from.z / dir.z);
+  return lit(u_water.rgb, vec3(0.0, 0.0, -1.0), q, u_water_specular);
+}
+
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   gl_Position = u_view_proj * world;
   v_earth_z = world.z;
   float alpha = u_blend ? a_colour.a * u_alpha_scale : 1.0;
   if (u_mode == 2) { v_colour = vec4(a_colour.rgb, alpha); return; }
-  vec3 n = normalize(u_normal_matrix * a_normal);
-  vec3 to_eye = u_eye_at_infinity ? -u_view_dir : normalize(u_eye - world.xyz);
-  if (dot(n, to_eye) < 0.0) n = -n;
-  float diffuse = max(dot(n, u_sun), 0.0);
-  // A weak fill from the opposite side and below the horizon, so shaded sides keep their colour.
-  float fill = max(dot(n, normalize(vec3(-u_sun.x, -u_sun.y, 0.35))), 0.0);
-  vec3 h = normalize(u_sun + to_eye);
-  float spec = u_specular * pow(max(dot(n, h), 0.0), 48.0);
-  vec3 c = a_colour.rgb * (0.34 + 0.56 * diffuse + 0.22 * fill) + vec3(spec);
-  v_colour = vec4(min(c, vec3(1.0)), alpha);
+  vec3 c = lit(a_colour.rgb, normalize(u_normal_matrix * a_normal), world.xyz, u_specular);
+  if (u_water_mode == 1) c = mix(c, water_at(world.xyz), u_water.a * a_under_water);
+  v_colour = vec4(c, alpha);
 }
 )";
 
@@ -75,17 +108,17 @@ out vec4 frag_colour;
 void main() { frag_colour = v_colour; }
 )";
 
-// The cross-section's hull: below the still-water line (earth z > 0) it is seen through the translucent
-// front water, u_tint = (colour, alpha). The section camera looks along earth +x, so this is the same as a
-// blended water rectangle over the rows below the waterline, without that full-width pass.
-constexpr const char* kMeshTintFragment = R"(#version 330 core
+// Meshes seen through the water per fragment (u_water_mode 2): below the still-water plane (earth z > 0)
+// the colour is mixed with the water's, u_water. The hull crosses the plane wherever she heels, pitches or
+// heaves, so it cannot be split once on upload as the static meshes are.
+constexpr const char* kMeshWaterFragment = R"(#version 330 core
 in vec4 v_colour;
 in float v_earth_z;
-uniform vec4 u_tint;
+uniform vec4 u_water;
 out vec4 frag_colour;
 void main() {
   frag_colour = v_colour;
-  if (v_earth_z > 0.0) frag_colour.rgb = mix(v_colour.rgb, u_tint.rgb, u_tint.a);
+  if (v_earth_z > 0.0) frag_colour.rgb = mix(v_colour.rgb, u_water.rgb, u_water.a);
 }
 )";
 
@@ -101,50 +134,23 @@ out vec4 frag_colour;
 void main() { frag_colour = vec4(0.8, 0.8, 0.8, 1.0); }
 )";
 
-// Lines of constant pixel width: each segment becomes a screen-space quad (clipped at the near side first).
+// Lines of constant pixel width: each segment becomes a screen-space quad, made on the CPU (add_line: cut at
+// the near plane, left out when wholly off screen) and given here in clip coordinates, all lines of a frame
+// in one draw call. Segments are not split: every one is two triangles for llvmpipe to set up.
 constexpr const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_view_proj;
-void main() { gl_Position = u_view_proj * vec4(a_position, 1.0); }
-)";
-
-constexpr const char* kLineGeometry = R"(#version 330 core
-layout(lines) in;
-layout(triangle_strip, max_vertices = 4) out;
-uniform vec2 u_viewport;
-uniform float u_width_px;
-
-void emit(vec2 s, float z, float w) {
-  gl_Position = vec4(s / (0.5 * u_viewport) * w, z, w);
-  EmitVertex();
-}
+layout(location = 0) in vec4 a_clip;
+layout(location = 1) in vec3 a_colour;
+flat out vec3 v_colour;
 void main() {
-  vec4 p0 = gl_in[0].gl_Position;
-  vec4 p1 = gl_in[1].gl_Position;
-  // Clip against the near plane (z = -w) before the divide: points behind the eye have no screen position.
-  float d0 = p0.z + p0.w, d1 = p1.z + p1.w;
-  if (d0 < 0.0 && d1 < 0.0) return;
-  if (d0 < 0.0) p0 = mix(p0, p1, d0 / (d0 - d1));
-  if (d1 < 0.0) p1 = mix(p1, p0, d1 / (d1 - d0));
-  vec2 s0 = p0.xy / p0.w * 0.5 * u_viewport;
-  vec2 s1 = p1.xy / p1.w * 0.5 * u_viewport;
-  vec2 d = s1 - s0;
-  float len = length(d);
-  vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
-  vec2 e = dir * 0.5 * u_width_px;
-  vec2 n = vec2(-dir.y, dir.x) * 0.5 * u_width_px;
-  emit(s0 - e + n, p0.z, p0.w);
-  emit(s0 - e - n, p0.z, p0.w);
-  emit(s1 + e + n, p1.z, p1.w);
-  emit(s1 + e - n, p1.z, p1.w);
-  EndPrimitive();
+  gl_Position = a_clip;
+  v_colour = a_colour;
 }
 )";
 
 constexpr const char* kLineFragment = R"(#version 330 core
-uniform vec4 u_colour;
+flat in vec3 v_colour;
 out vec4 frag_colour;
-void main() { frag_colour = vec4(u_colour.rgb, 1.0); }  // drawn unblended: opaque
+void main() { frag_colour = vec4(v_colour, 1.0); }  // drawn unblended: opaque
 )";
 
 // ---- Colours --------------------------------------------
@@ -153,6 +159,7 @@ constexpr Rgba kSkyTop{0.42f, 0.62f, 0.88f, 1.0f};
 constexpr Rgba kSkyHorizon{0.82f, 0.89f, 0.95f, 1.0f};
 constexpr Rgba kLand{0.43f, 0.52f, 0.31f, 1.0f};
 constexpr Rgba kWater{0.10f, 0.34f, 0.52f, 0.55f};
+constexpr float kWaterSpecular = 0.35f;
 constexpr Rgba kDeepWater{0.06f, 0.20f, 0.33f, 1.0f};
 constexpr Rgba kSectionWaterFront{0.10f, 0.36f, 0.55f, 0.40f};
 constexpr Rgba kWhite{1.0f, 1.0f, 1.0f, 1.0f};
@@ -317,6 +324,17 @@ double wrap_pi(double angle_rad) {
   return a - kPi;
 }
 
+// The water seen in front of a mesh's points below the still-water plane (kMeshVertex's u_water_mode):
+// none, per vertex (the static meshes) or per fragment in one colour (the hull).
+enum class WaterTint { kNone = 0, kPerVertex = 1, kPerFragment = 2 };
+struct Water {
+  WaterTint tint = WaterTint::kNone;
+  Rgba colour{};
+  float specular = 0.0f;
+};
+// The water of the 3D views (the surface's colour, alpha and shine, as its blended pass draws it).
+Water water_tint(WaterTint tint) { return {tint, kWater, kWaterSpecular}; }
+
 // A camera: view-projection in the earth frame, and what the shader needs.
 struct Camera {
   Matrix4d view_proj = Matrix4d::Identity();
@@ -324,6 +342,27 @@ struct Camera {
   Vector3d view_dir = Vector3d::UnitX();
   bool orthographic = false;
 };
+
+// The sun, and the fill light from the opposite side and below the horizon (kMeshVertex's u_sun, u_fill).
+Vector3d sun_direction() { return Vector3d(0.35, 0.45, -0.82).normalized(); }
+Vector3d fill_direction() {
+  const Vector3d sun = sun_direction();
+  return Vector3d(-sun.x(), -sun.y(), 0.35).normalized();
+}
+
+// The water surface's colour and alpha at q (earth frame, z = 0) as kMeshVertex lights it (normal up,
+// kWaterSpecular shine).
+Rgba lit_water(const Camera& cam, const Vector3d& q_E) {
+  const Vector3d n(0.0, 0.0, -1.0);
+  const Vector3d to_eye = cam.orthographic ? Vector3d(-cam.view_dir) : Vector3d((cam.eye - q_E).normalized());
+  const double diffuse = std::max(n.dot(sun_direction()), 0.0);
+  const double fill = std::max(n.dot(fill_direction()), 0.0);
+  const double spec =
+      kWaterSpecular * std::pow(std::max(n.dot((sun_direction() + to_eye).normalized()), 0.0), 48.0);
+  const double shade = 0.34 + 0.56 * diffuse + 0.22 * fill;
+  auto channel = [&](float c) { return static_cast<float>(std::min(c * shade + spec, 1.0)); };
+  return {channel(kWater.r), channel(kWater.g), channel(kWater.b), kWater.a};
+}
 
 }  // namespace
 
@@ -374,7 +413,7 @@ struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> buffer;  // the OSMesa colour buffer, RGBA, bottom row first
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
-  GLuint mesh_program = 0, mesh_tint_program = 0, line_program = 0;
+  GLuint mesh_program = 0, mesh_water_program = 0, line_program = 0;
   GLuint floor_program = 0;  // render_floor_hull's, built on first use
   // The sky gradient, one RGB colour per image row (top row first). The 3D view is drawn over a transparent
   // black clear with premultiplied alpha (blending: colour SRC_ALPHA / ONE_MINUS_SRC_ALPHA, alpha ONE /
@@ -389,13 +428,24 @@ struct Renderer::Impl {
   RunHistory run;                        // copy of the plain data (the section view slices the canal meshes)
   std::vector<GpuMesh> static_meshes;
   GpuMesh land, water, hull;
-  std::vector<std::pair<GpuMesh, const Polyline*>> lines;
-  GpuMesh track;
-  std::vector<GLsizei> track_vertex_ends;  // per track point: vertices of the strip up to it
-  GpuMesh dynamic;                         // markers, arrows, section geometry: rebuilt per frame
-  double hull_top_z_B_m = 0.0;             // highest point of the hull mesh (min body z), metres
-  double hull_bottom_z_B_m = 0.0;          // lowest point (max body z)
-  double land_z_m = 0.0;                   // bank-top level (min earth z of the static meshes)
+  // Whether the water's footprint covers every point of the static meshes below the still-water plane: then,
+  // with the eye above the water, the water is drawn as a tint (u_water_mode) and not as a blended pass.
+  bool water_over_static = false;
+  // Lines on the water (renderer frame), each as a strip of points.
+  std::vector<std::pair<std::vector<Vector3d>, const Polyline*>> lines;
+  std::vector<Vector3d> track;
+  std::vector<std::size_t> track_point_ends;  // per track point: points of the strip up to it
+  // The lines' quads (add_line), drawn together by draw_lines.
+  struct LineVertex {
+    float clip[4];  // clip coordinates
+    float colour[3];
+  };
+  GLuint line_vao = 0, line_vbo = 0;
+  std::vector<LineVertex> line_quads;
+  GpuMesh dynamic;                 // markers, arrows, section geometry: rebuilt per frame
+  double hull_top_z_B_m = 0.0;     // highest point of the hull mesh (min body z), metres
+  double hull_bottom_z_B_m = 0.0;  // lowest point (max body z)
+  double land_z_m = 0.0;           // bank-top level (min earth z of the static meshes)
   PixelRect hud_rect;
 
   void make_current() {
@@ -415,11 +465,14 @@ struct Renderer::Impl {
   }
   Camera camera(const FrameState& frame) const;
   void upload_run();
-  // Draws with mesh_program, or `program` (mesh_tint_program) when given.
+  // Draws with mesh_program, or mesh_water_program for the per-fragment tints.
   void draw_mesh(const GpuMesh& mesh, const Camera& cam, const Matrix4d& model, int mode, float specular,
-                 float alpha_scale = 1.0f, GLuint program = 0);
-  void draw_line(const GpuMesh& mesh, GLenum primitive, GLsizei count, const Camera& cam, const Rgba& colour,
-                 double width_px);
+                 float alpha_scale = 1.0f, const Water& tint = {});
+  // Adds the first `count` points (renderer frame) as a strip, or as separate segments (pairs) when !strip,
+  // width_px wide at a 720-pixel-high image, to the lines draw_lines draws (opaque, in one draw call).
+  void add_line(const std::vector<Vector3d>& points, std::size_t count, bool strip, const Camera& cam,
+                const Rgba& colour, double width_px);
+  void draw_lines();
   void draw_3d(const FrameState& frame, const Camera& cam);
   void draw_section(const FrameState& frame, const Camera& cam);
   // The background behind what was drawn: the sky, and (land_below_horizon) the land plane down from the
@@ -477,8 +530,19 @@ Renderer::Renderer(const RenderSettings& settings) : impl_(std::make_unique<Impl
     throw std::runtime_error("render: glGetString returns NULL (linked against libGL instead of libOSMesa?)");
   }
   m.mesh_program = detail::build_program(kMeshVertex, nullptr, kMeshFragment);
-  m.mesh_tint_program = detail::build_program(kMeshVertex, nullptr, kMeshTintFragment);
-  m.line_program = detail::build_program(kLineVertex, kLineGeometry, kLineFragment);
+  m.mesh_water_program = detail::build_program(kMeshVertex, nullptr, kMeshWaterFragment);
+  m.line_program = detail::build_program(kLineVertex, nullptr, kLineFragment);
+  glGenVertexArrays(1, &m.line_vao);
+  glGenBuffers(1, &m.line_vbo);
+  glBindVertexArray(m.line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.line_vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Impl::LineVertex),
+                        reinterpret_cast<void*>(offsetof(Impl::LineVertex, clip)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Impl::LineVertex),
+                        reinterpret_cast<void*>(offsetof(Impl::LineVertex, colour)));
+  glBindVertexArray(0);
   // The sky: a vertical gradient from the horizon colour at the bottom row to the zenith colour at the top,
   // evaluated at each row's pixel centre.
   m.sky_rows.resize(static_cast<std::size_t>(settings.height_px));
@@ -519,8 +583,9 @@ Renderer::~Renderer() {
     OSMesaMakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, m.settings.width_px,
                       m.settings.height_px);
     for (GpuMesh& g : m.static_meshes) g.release();
-    for (auto& l : m.lines) l.first.release();
-    for (GpuMesh* g : {&m.land, &m.water, &m.hull, &m.track, &m.dynamic}) g->release();
+    for (GpuMesh* g : {&m.land, &m.water, &m.hull, &m.dynamic}) g->release();
+    glDeleteVertexArrays(1, &m.line_vao);
+    glDeleteBuffers(1, &m.line_vbo);
     OSMesaDestroyContext(m.context);
   }
 }
@@ -537,6 +602,7 @@ void Renderer::set_settings(const RenderSettings& settings) {
   impl_->settings = settings;
 }
 PixelRect Renderer::last_hud_rect() const { return impl_->hud_rect; }
+bool Renderer::water_covers_canal() const { return impl_->has_run && impl_->water_over_static; }
 
 std::string Renderer::gl_renderer() const {
   impl_->make_current();
@@ -588,14 +654,20 @@ void Renderer::set_run(const RunHistory& run) {
 void Renderer::Impl::upload_run() {
   for (GpuMesh& g : static_meshes) g.release();
   static_meshes.clear();
-  for (auto& l : lines) l.first.release();
   lines.clear();
   const WaterExtent& w = run.canal.water;
   origin_m = Vector3d(0.5 * (w.x_min_m + w.x_max_m), 0.5 * (w.y_min_m + w.y_max_m), 0.0);
   const double L = ship_length();
 
+  // The static meshes are split at the still-water plane on upload; their triangles below it are tinted
+  // where the water's footprint is over them (to 0.5 m: a curved canal's waterline between its mesh
+  // stations), and the tint replaces the blended water pass only if that holds for every up-facing one (a
+  // canal: the water fills it up to the banks; hidden faces, as a bank solid's bottom, may reach beyond).
+  const Footprint footprint = Footprint::of(run.canal);
+  constexpr double kFootprintTolerance_m = 0.5;
+  water_over_static = !run.canal.meshes.empty() && !footprint.triangles.empty();
   // Meshes with normals (given, smooth from faces, or left to the shader for flat shading).
-  auto to_gpu = [&](const Mesh& mesh, const Vector3d& offset, GpuMesh& out) {
+  auto to_gpu = [&](const Mesh& mesh, const Vector3d& offset, GpuMesh& out, bool split = false) {
     const std::size_t n = mesh.positions_m.size();
     std::vector<Vector3d> normals = mesh.normals;
     if (normals.empty()) {
@@ -618,6 +690,48 @@ void Renderer::Impl::upload_run() {
     indices.reserve(mesh.triangles.size() * 3);
     for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
     if (mesh.flat_shaded && mesh.normals.empty()) expand_flat(vertices, indices);
+    if (split) {
+      // Which side is up for the coverage check: a closed mesh's winding tells its outside (outward, or
+      // inward when its signed volume is negative); an open surface may be seen from either side.
+      int outside = 0;  // +1 wound outward, -1 inward, 0 open
+      {
+        std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+        double volume6 = 0.0;
+        for (const auto& t : mesh.triangles) {
+          for (int e = 0; e < 3; ++e) {
+            const std::uint32_t i = t[static_cast<std::size_t>(e)],
+                                j = t[static_cast<std::size_t>((e + 1) % 3)];
+            ++uses[{std::min(i, j), std::max(i, j)}];
+          }
+          const Vector3d& a = mesh.positions_m[t[0]];
+          volume6 += a.dot(mesh.positions_m[t[1]].cross(mesh.positions_m[t[2]]));
+        }
+        const bool closed = !uses.empty() && std::all_of(uses.begin(), uses.end(),
+                                                         [](const auto& u) { return u.second == 2; });
+        if (closed && volume6 != 0.0) outside = volume6 > 0.0 ? 1 : -1;
+      }
+      vertices = split_at_waterline(vertices, indices);
+      indices.resize(vertices.size());
+      for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<GLuint>(i);
+      for (std::size_t t = 0; t + 2 < vertices.size(); t += 3) {
+        if (vertices[t].under_water == 0.0f) continue;
+        auto at = [&](std::size_t k) {
+          const float* q = vertices[t + k].position;
+          return Vector3d(q[0], q[1], q[2]);
+        };
+        bool covered = true;
+        for (std::size_t k = 0; k < 3 && covered; ++k) {
+          covered = footprint.contains(at(k).head<2>() + offset.head<2>(), kFootprintTolerance_m);
+        }
+        if (!covered) {
+          for (std::size_t k = 0; k < 3; ++k) vertices[t + k].under_water = 0.0f;
+          const Vector3d face = (at(1) - at(0)).cross(at(2) - at(0));
+          const bool up_facing = outside != 0 ? outside * face.z() < -0.1 * face.norm()  // earth z is down
+                                              : std::abs(face.z()) > 0.1 * face.norm();
+          if (up_facing) water_over_static = false;
+        }
+      }
+    }
     out.upload(vertices, indices, GL_STATIC_DRAW);
   };
 
@@ -626,7 +740,7 @@ void Renderer::Impl::upload_run() {
   land_z_m = 0.0;
   for (const Mesh& mesh : run.canal.meshes) {
     static_meshes.emplace_back();
-    to_gpu(mesh, origin_m, static_meshes.back());
+    to_gpu(mesh, origin_m, static_meshes.back(), true);
     for (const Vector3d& p : mesh.positions_m) {
       x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
       y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
@@ -673,6 +787,16 @@ void Renderer::Impl::upload_run() {
     water.upload(v, idx, GL_STATIC_DRAW);
   }
 
+  water_over_static = water_over_static && water.index_count > 0;
+  // The water's open faces (a canal's ends), drawn with the static meshes in either case.
+  {
+    const std::vector<Vertex> faces = open_water_faces(run.canal.meshes, footprint, origin_m, kDeepWater);
+    std::vector<GLuint> indices(faces.size());
+    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<GLuint>(i);
+    static_meshes.emplace_back();
+    static_meshes.back().upload(faces, indices, GL_STATIC_DRAW);
+  }
+
   // Hull (body frame; placed by the model matrix each frame).
   to_gpu(run.hull.mesh, Vector3d::Zero(), hull);
   hull_top_z_B_m = 0.0;
@@ -684,24 +808,16 @@ void Renderer::Impl::upload_run() {
 
   // Lines on the water: the centreline, the limit lines (as strips) and the track.
   // Returns, per input point, the vertex count up to and including it.
-  auto strip = [&](const std::vector<Vector2d>& points, GpuMesh& out) {
-    std::vector<GLsizei> ends;
-    std::vector<Vertex> v;
-    v.reserve(points.size());
-    // Long segments are split (pieces <= 0.05 L) so that a segment through the near plane stays short on
-    // screen.
-    const double piece_m = std::max(5.0, 0.05 * L);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const int pieces =
-          i == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((points[i] - points[i - 1]).norm() / piece_m)));
-      for (int k = 1; k <= pieces; ++k) {
-        const Vector2d p =
-            i == 0 ? points[0] : points[i - 1] + (points[i] - points[i - 1]) * (double(k) / pieces);
-        v.push_back(make_vertex(Vector3d(p.x(), p.y(), -kLineLift_m) - origin_m, Vector3d::Zero(), kWhite));
-      }
-      ends.push_back(static_cast<GLsizei>(v.size()));
+  // Points on the water (renderer frame), and per input point the number of points up to and including it.
+  // (The lines are cut at the near plane per frame, so long segments need no splitting.)
+  auto strip = [&](const std::vector<Vector2d>& points, std::vector<Vector3d>& out) {
+    std::vector<std::size_t> ends;
+    out.clear();
+    out.reserve(points.size());
+    for (const Vector2d& p : points) {
+      out.push_back(Vector3d(p.x(), p.y(), -kLineLift_m) - origin_m);
+      ends.push_back(out.size());
     }
-    out.upload(v, {}, GL_STATIC_DRAW);
     return ends;
   };
   std::vector<const Polyline*> polylines;
@@ -710,13 +826,13 @@ void Renderer::Impl::upload_run() {
     if (l.points_xy_m.size() >= 2) polylines.push_back(&l);
   }
   for (const Polyline* l : polylines) {
-    lines.emplace_back(GpuMesh{}, l);
-    strip(l->points_xy_m, lines.back().first);
+    lines.emplace_back(std::vector<Vector3d>{}, l);
+    strip(without_collinear_points(l->points_xy_m, 0.01), lines.back().first);
   }
   std::vector<Vector2d> track_xy;
   track_xy.reserve(run.track.size());
   for (const TrackPoint& p : run.track) track_xy.emplace_back(p.x_m, p.y_m);
-  track_vertex_ends = strip(track_xy, track);
+  track_point_ends = strip(track_xy, track);
 }
 
 Camera Renderer::Impl::camera(const FrameState& frame) const {
@@ -814,9 +930,9 @@ std::optional<Vector2d> Renderer::project(const FrameState& frame, const Vector3
 }
 
 void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Camera& cam, const Matrix4d& model, int mode,
-                               float specular, float alpha_scale, GLuint program) {
+                               float specular, float alpha_scale, const Water& tint) {
   if (mesh.index_count == 0) return;
-  const GLuint prog = program != 0 ? program : mesh_program;
+  const GLuint prog = tint.tint == WaterTint::kPerFragment ? mesh_water_program : mesh_program;
   glUseProgram(prog);
   // Renderer frame = earth minus origin: fold the origin into the view-projection.
   Matrix4d to_earth = Matrix4d::Identity();
@@ -828,8 +944,10 @@ void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Camera& cam, const Mat
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_model"), 1, GL_FALSE, mf.data());
   glUniformMatrix3fv(glGetUniformLocation(prog, "u_normal_matrix"), 1, GL_FALSE, nm.data());
   glUniform1i(glGetUniformLocation(prog, "u_mode"), mode);
-  const Eigen::Vector3f sun = Vector3d(0.35, 0.45, -0.82).normalized().cast<float>();
+  const Eigen::Vector3f sun = sun_direction().cast<float>();
+  const Eigen::Vector3f fill = fill_direction().cast<float>();
   glUniform3fv(glGetUniformLocation(prog, "u_sun"), 1, sun.data());
+  glUniform3fv(glGetUniformLocation(prog, "u_fill"), 1, fill.data());
   const Eigen::Vector3f eye = (cam.eye - origin_m).cast<float>();
   glUniform3fv(glGetUniformLocation(prog, "u_eye"), 1, eye.data());
   glUniform1i(glGetUniformLocation(prog, "u_eye_at_infinity"), cam.orthographic ? 1 : 0);
@@ -838,25 +956,77 @@ void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Camera& cam, const Mat
   glUniform1f(glGetUniformLocation(prog, "u_specular"), specular);
   glUniform1f(glGetUniformLocation(prog, "u_alpha_scale"), alpha_scale);
   glUniform1i(glGetUniformLocation(prog, "u_blend"), glIsEnabled(GL_BLEND) ? 1 : 0);
+  glUniform1i(glGetUniformLocation(prog, "u_water_mode"), static_cast<int>(tint.tint));
+  glUniform4f(glGetUniformLocation(prog, "u_water"), tint.colour.r, tint.colour.g, tint.colour.b,
+              tint.colour.a);
+  glUniform1f(glGetUniformLocation(prog, "u_water_specular"), tint.specular);
   glBindVertexArray(mesh.vao);
   glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
 
-void Renderer::Impl::draw_line(const GpuMesh& mesh, GLenum primitive, GLsizei count, const Camera& cam,
-                               const Rgba& colour, double width_px) {
+void Renderer::Impl::add_line(const std::vector<Vector3d>& points, std::size_t count, bool strip,
+                              const Camera& cam, const Rgba& colour, double width_px) {
+  count = std::min(count, points.size());
   if (count < 2) return;
-  glUseProgram(line_program);
   Matrix4d to_earth = Matrix4d::Identity();
   to_earth.block<3, 1>(0, 3) = origin_m;
-  const Eigen::Matrix4f vp = (cam.view_proj * to_earth).cast<float>();
-  glUniformMatrix4fv(glGetUniformLocation(line_program, "u_view_proj"), 1, GL_FALSE, vp.data());
-  glUniform2f(glGetUniformLocation(line_program, "u_viewport"), static_cast<float>(settings.width_px),
-              static_cast<float>(settings.height_px));
-  glUniform1f(glGetUniformLocation(line_program, "u_width_px"),
-              static_cast<float>(std::max(1.5, width_px * pixel_scale())));
-  glUniform4f(glGetUniformLocation(line_program, "u_colour"), colour.r, colour.g, colour.b, colour.a);
-  glBindVertexArray(mesh.vao);
-  glDrawArrays(primitive, 0, count);
+  const Matrix4d vp = cam.view_proj * to_earth;
+  const Vector2d half_viewport(0.5 * settings.width_px, 0.5 * settings.height_px);
+  const double half_width_px = 0.5 * std::max(1.5, width_px * pixel_scale());
+  auto clip = [&](const Vector3d& p) { return Eigen::Vector4d(vp * p.homogeneous()); };
+  // A corner at screen offset s (pixels from the centre) at the depth and w of clip point c.
+  auto corner = [&](const Vector2d& s, const Eigen::Vector4d& c) {
+    line_quads.push_back({{static_cast<float>(s.x() / half_viewport.x() * c.w()),
+                           static_cast<float>(s.y() / half_viewport.y() * c.w()), static_cast<float>(c.z()),
+                           static_cast<float>(c.w())},
+                          {colour.r, colour.g, colour.b}});
+  };
+  const std::size_t step = strip ? 1 : 2;
+  for (std::size_t i = 0; i + 1 < count; i += step) {
+    Eigen::Vector4d p0 = clip(points[i]), p1 = clip(points[i + 1]);
+    // Clip against the near plane (z = -w) before the divide: points behind the eye have no screen position.
+    const double d0 = p0.z() + p0.w(), d1 = p1.z() + p1.w();
+    if (d0 < 0.0 && d1 < 0.0) continue;
+    // Wholly beyond one side of the view, by more than the line's half width: nothing to draw.
+    if (p0.w() > 0.0 && p1.w() > 0.0) {
+      const double mx = 1.0 + (half_width_px + 1.0) / half_viewport.x();
+      const double my = 1.0 + (half_width_px + 1.0) / half_viewport.y();
+      if ((p0.x() > mx * p0.w() && p1.x() > mx * p1.w()) ||
+          (p0.x() < -mx * p0.w() && p1.x() < -mx * p1.w()) ||
+          (p0.y() > my * p0.w() && p1.y() > my * p1.w()) ||
+          (p0.y() < -my * p0.w() && p1.y() < -my * p1.w())) {
+        continue;
+      }
+    }
+    if (d0 < 0.0) p0 = p0 + (p1 - p0) * (d0 / (d0 - d1));
+    if (d1 < 0.0) p1 = p1 + (p0 - p1) * (d1 / (d1 - d0));
+    if (!(p0.w() > 0.0) || !(p1.w() > 0.0)) continue;
+    const Vector2d s0 = p0.head<2>() / p0.w(), s1 = p1.head<2>() / p1.w();
+    const Vector2d q0 = s0.cwiseProduct(half_viewport), q1 = s1.cwiseProduct(half_viewport);
+    const Vector2d d = q1 - q0;
+    const double len = d.norm();
+    const Vector2d dir = len > 1e-6 ? Vector2d(d / len) : Vector2d(1.0, 0.0);
+    const Vector2d e = dir * half_width_px, n = Vector2d(-dir.y(), dir.x()) * half_width_px;
+    // Two triangles: (q0 - e + n, q0 - e - n, q1 + e + n) and (q1 + e + n, q0 - e - n, q1 + e - n).
+    corner(q0 - e + n, p0);
+    corner(q0 - e - n, p0);
+    corner(q1 + e + n, p1);
+    corner(q1 + e + n, p1);
+    corner(q0 - e - n, p0);
+    corner(q1 + e - n, p1);
+  }
+}
+
+void Renderer::Impl::draw_lines() {
+  if (line_quads.empty()) return;
+  glUseProgram(line_program);
+  glBindVertexArray(line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_quads.size() * sizeof(LineVertex)),
+               line_quads.data(), GL_STREAM_DRAW);
+
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(line_quads.size()));
+  line_quads.clear();
 }
 
 double Renderer::Impl::arrow_scale(const FrameState& frame) const {
@@ -882,13 +1052,32 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   const Matrix4d identity = Matrix4d::Identity();
+  // The water over the underwater hull, banks and bed: as a tint of their colours where it covers the static
+  // meshes and the eye is above it (what a blended pass of the surface would give, without a pass over the
+  // whole image on llvmpipe: bench_render), else as that pass after the opaque geometry.
+  const bool water_as_tint = settings.draw_water && settings.water_tint && water_over_static &&
+                             cam.eye.z() < 0.0 && (!cam.orthographic || cam.view_dir.z() > 0.0);
   if (settings.draw_hull) {
     const Matrix4d model = hull_model(frame);
     if (settings.cull_hull_back_faces) glEnable(GL_CULL_FACE);
-    draw_mesh(hull, cam, model, 0, 0.25f);
+    // Her underwater part is tinted with one colour: the water where the eye's ray through G crosses the
+    // surface (exact for the orthographic view; over her few hundred metres the shine hardly changes).
+    Water tint;
+    if (water_as_tint) {
+      const Vector3d g = frame.pose.position_m;
+      const Vector3d ray = cam.orthographic ? cam.view_dir : Vector3d(g - cam.eye);
+      const Vector3d from = cam.orthographic ? g : cam.eye;
+      const Vector3d q =
+          ray.z() > 1e-9 ? Vector3d(from - ray * (from.z() / ray.z())) : Vector3d(g.x(), g.y(), 0.0);
+      tint = {WaterTint::kPerFragment, lit_water(cam, q), 0.0f};
+    }
+    draw_mesh(hull, cam, model, 0, 0.25f, 1.0f, tint);
     glDisable(GL_CULL_FACE);
   }
-  for (const GpuMesh& g : static_meshes) draw_mesh(g, cam, identity, 0, 0.05f);
+  for (const GpuMesh& g : static_meshes) {
+    draw_mesh(g, cam, identity, 0, 0.05f, 1.0f,
+              water_tint(water_as_tint ? WaterTint::kPerVertex : WaterTint::kNone));
+  }
   // The land plane is drawn by read_back as background (one flat colour down from the horizon) unless the eye
   // is below it.
   if (!land_background) draw_mesh(land, cam, identity, 0, 0.0f);
@@ -913,12 +1102,12 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
     }
   }
 
-  // Translucent water over the underwater hull, banks and bed.
-  if (settings.draw_water) {
+  // Translucent water over the underwater hull, banks and bed, unless drawn as their tint.
+  if (settings.draw_water && !water_as_tint) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    draw_mesh(water, cam, identity, 0, 0.35f);
+    draw_mesh(water, cam, identity, 0, kWaterSpecular);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
@@ -926,11 +1115,12 @@ void Renderer::Impl::draw_3d(const FrameState& frame, const Camera& cam) {
   // Lines on the water: depth-tested against the hull and banks, not written.
   if (settings.draw_lines) {
     glDepthMask(GL_FALSE);
-    for (const auto& [gpu, line] : lines)
-      draw_line(gpu, GL_LINE_STRIP, gpu.index_count, cam, line->colour, line->width_px);
+    for (const auto& [points, line] : lines)
+      add_line(points, points.size(), true, cam, line->colour, line->width_px);
     const std::size_t shown = track_points(run, frame);
-    draw_line(track, GL_LINE_STRIP, shown == 0 ? 0 : track_vertex_ends[shown - 1], cam, run.track_colour,
-              run.track_width_px);
+    add_line(track, shown == 0 ? 0 : track_point_ends[shown - 1], true, cam, run.track_colour,
+             run.track_width_px);
+    draw_lines();
     glDepthMask(GL_TRUE);
   }
 
@@ -966,7 +1156,7 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
 
   // Translucent water in front of the section (draw_water): the deep water behind and the underwater hull
   // read through it. Applied as colour, not as a blended pass: the deep water is drawn pre-blended and the
-  // hull's fragments below the waterline are tinted (kMeshTintFragment).
+  // hull's fragments below the waterline are tinted (kMeshWaterFragment).
   const Rgba& front = kSectionWaterFront;
   const float fa = settings.draw_water ? front.a : 0.0f;
   const Rgba deep{kDeepWater.r + (front.r - kDeepWater.r) * fa, kDeepWater.g + (front.g - kDeepWater.g) * fa,
@@ -987,9 +1177,8 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
   if (settings.draw_hull) {
     const Matrix4d model = hull_model(frame);
     if (settings.cull_hull_back_faces) glEnable(GL_CULL_FACE);
-    glUseProgram(mesh_tint_program);
-    glUniform4f(glGetUniformLocation(mesh_tint_program, "u_tint"), front.r, front.g, front.b, fa);
-    draw_mesh(hull, cam, model, 0, 0.25f, 1.0f, mesh_tint_program);
+    draw_mesh(hull, cam, model, 0, 0.25f, 1.0f,
+              {WaterTint::kPerFragment, {front.r, front.g, front.b, fa}, 0.0f});
     glDisable(GL_CULL_FACE);
   }
   glDisable(GL_DEPTH_TEST);
@@ -998,7 +1187,7 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
   // downward (the ground lies below its surface; no overhangs assumed).
   v.clear();
   idx.clear();
-  std::vector<Vertex> outline;
+  std::vector<Vector3d> outline;
   const double xc = g.x();
   const double x_cut = x_front - 0.1;
   for (const Mesh& mesh : run.canal.meshes) {
@@ -1023,21 +1212,20 @@ void Renderer::Impl::draw_section(const FrameState& frame, const Camera& cam) {
       add_quad(v, idx, Vector3d(x_cut, a.x(), a.y()) - origin_m, Vector3d(x_cut, b.x(), b.y()) - origin_m,
                Vector3d(x_cut, b.x(), z_deep) - origin_m, Vector3d(x_cut, a.x(), z_deep) - origin_m, n,
                shade);
-      outline.push_back(make_vertex(Vector3d(x_cut, a.x(), a.y()) - origin_m, n, kBlack));
-      outline.push_back(make_vertex(Vector3d(x_cut, b.x(), b.y()) - origin_m, n, kBlack));
+      outline.push_back(Vector3d(x_cut, a.x(), a.y()) - origin_m);
+      outline.push_back(Vector3d(x_cut, b.x(), b.y()) - origin_m);
     }
   }
   if (!idx.empty()) {
     dynamic.upload(v, idx, GL_STREAM_DRAW);
     draw_mesh(dynamic, cam, identity, 2, 0.0f);
-    dynamic.upload(outline, {}, GL_STREAM_DRAW);
-    draw_line(dynamic, GL_LINES, dynamic.index_count, cam, {0.25f, 0.2f, 0.12f, 1.0f}, 2.0);
+    add_line(outline, outline.size(), false, cam, {0.25f, 0.2f, 0.12f, 1.0f}, 2.0);
   }
   // The still-water line.
-  std::vector<Vertex> waterline{make_vertex(Vector3d(x_cut, y_lo, 0) - origin_m, n, kWhite),
-                                make_vertex(Vector3d(x_cut, y_hi, 0) - origin_m, n, kWhite)};
-  dynamic.upload(waterline, {}, GL_STREAM_DRAW);
-  draw_line(dynamic, GL_LINES, 2, cam, {0.85f, 0.95f, 1.0f, 1.0f}, 2.0);
+  const std::vector<Vector3d> waterline{Vector3d(x_cut, y_lo, 0) - origin_m,
+                                        Vector3d(x_cut, y_hi, 0) - origin_m};
+  add_line(waterline, 2, false, cam, {0.85f, 0.95f, 1.0f, 1.0f}, 2.0);
+  draw_lines();
 }
 
 void Renderer::Impl::set_background(const Camera& cam) {
@@ -1048,7 +1236,7 @@ void Renderer::Impl::set_background(const Camera& cam) {
   if (run.canal.meshes.empty() || settings.camera.kind == CameraKind::kCrossSection) return;
   const double z_land = land_z_m + 0.02;
   if (!(cam.eye.z() < z_land)) return;  // the eye at or below the land: draw the mesh
-  const Vector3d sun = Vector3d(0.35, 0.45, -0.82).normalized();
+  const Vector3d sun = sun_direction();
   const double diffuse = std::max(-sun.z(), 0.0);  // n = (0, 0, -1); the fill light is below the horizon
   const double shade = 0.34 + 0.56 * diffuse;
   const double c[3] = {kLand.r * shade, kLand.g * shade, kLand.b * shade};
@@ -1084,30 +1272,60 @@ void Renderer::Impl::read_back(Image& image) {
   // OSMesa's rows come bottom-up: flip once, compositing the sky behind premultiplied pixels (alpha < 255)
   // and dropping alpha.
   if (image.width != W || image.height != H) image = Image(W, H);
-  // An opaque pixel is copied as one 4-byte word whose fourth byte the next pixel overwrites (the last pixel
-  // of a row takes 3 bytes): word moves, where byte moves cost about 3x as much.
   for (int y = 0; y < H; ++y) {
     const std::uint8_t* src = &buffer[static_cast<std::size_t>(H - 1 - y) * W * 4];
     std::uint8_t* dst = image.pixel(0, y);
     const std::array<std::uint8_t, 3>& sky = sky_rows[static_cast<std::size_t>(y)];
-    const double row_land = land_a + land_by * y;
-    for (int x = 0; x < W; ++x) {
+    // The land is behind the pixels where land_a + land_by y + land_bx x > 0: [land_lo, land_hi) of this row.
+    int land_lo = 0, land_hi = 0;
+    if (land_background) {
+      const double row_land = land_a + land_by * y;
+      if (land_bx == 0.0) {
+        land_hi = row_land > 0.0 ? W : 0;
+      } else if (const double edge = -row_land / land_bx; land_bx > 0.0) {
+        land_lo = static_cast<int>(std::clamp(std::floor(edge) + 1.0, 0.0, double(W)));
+        land_hi = W;
+      } else {
+        land_hi = static_cast<int>(std::clamp(std::ceil(edge), 0.0, double(W)));
+      }
+    }
+    auto back = [&](int x) -> const std::array<std::uint8_t, 3>& {
+      return x >= land_lo && x < land_hi ? land_rgb : sky;
+    };
+    auto pixel = [&](int x) {
       const std::uint8_t* s = src + 4 * x;
       std::uint8_t* d = dst + 3 * x;
       const unsigned a = s[3];
-      if (a == 255 && x + 1 < W) {
-        std::memcpy(d, s, 4);
-        continue;
+      const std::array<std::uint8_t, 3>& b = back(x);
+      for (int c = 0; c < 3; ++c) {
+        d[c] = a == 255 ? s[c]
+               : a == 0 ? b[c]
+                        : static_cast<std::uint8_t>(std::min(255u, s[c] + ((255u - a) * b[c] + 127u) / 255u));
       }
-      const std::array<std::uint8_t, 3>& back =
-          land_background && row_land + land_bx * x > 0.0 ? land_rgb : sky;
-      if (a == 0) {
-        d[0] = back[0], d[1] = back[1], d[2] = back[2];
-      } else {
-        for (int c = 0; c < 3; ++c)
-          d[c] = static_cast<std::uint8_t>(std::min(255u, s[c] + ((255u - a) * back[c] + 127u) / 255u));
+    };
+    int x = 0;
+    if constexpr (std::endian::native == std::endian::little) {
+      // Two pixels at a time as one 64-bit word: both opaque (the common case) are packed to 6 bytes with
+      // shifts and stored as 8, the next store overwriting the extra 2 (so the row's last pair goes per
+      // pixel); both clear take the background; else per pixel. About 1.6x the per-pixel loop.
+      for (; x + 2 < W; x += 2) {
+        std::uint64_t p = 0;
+        std::memcpy(&p, src + 4 * x, 8);
+        const std::uint64_t alpha = p & 0xFF000000FF000000ull;
+        if (alpha == 0xFF000000FF000000ull) {
+          const std::uint64_t q = (p & 0xFFFFFFull) | ((p >> 8) & 0xFFFFFF000000ull);
+          std::memcpy(dst + 3 * x, &q, 8);
+        } else if (alpha == 0) {
+          const std::array<std::uint8_t, 3>&b0 = back(x), &b1 = back(x + 1);
+          std::uint8_t* d = dst + 3 * x;
+          d[0] = b0[0], d[1] = b0[1], d[2] = b0[2], d[3] = b1[0], d[4] = b1[1], d[5] = b1[2];
+        } else {
+          pixel(x);
+          pixel(x + 1);
+        }
       }
     }
+    for (; x < W; ++x) pixel(x);
   }
 }
 

@@ -157,15 +157,23 @@ void TextRenderer::draw(Image& image, int x, int y_baseline, std::string_view te
     const int width = measure(text, size_px);
     pen -= anchor == Anchor::kCentre ? width / 2 : width;
   }
+  // Integer blending with 8-bit alpha (coverage x colour alpha), as fill_rect: the HUD's text is redrawn on
+  // every frame.
+  const int alpha = std::clamp(static_cast<int>(std::lround(std::min(colour.a, 1.0f) * 255.0f)), 0, 255);
+  const int src[3] = {to_byte(colour.r), to_byte(colour.g), to_byte(colour.b)};
   for (std::uint32_t cp : decode_utf8(text)) {
     const Glyph& g = glyph(cp, size_px);
     for (int gy = 0; gy < g.height; ++gy) {
+      const int y = y_baseline - g.top + gy;
+      if (y < 0 || y >= image.height) continue;
       for (int gx = 0; gx < g.width; ++gx) {
-        const std::uint8_t c = g.coverage[static_cast<std::size_t>(gy) * g.width + gx];
-        if (c != 0) {
-          blend_pixel(image, pen + g.left + gx, y_baseline - g.top + gy, colour,
-                      colour.a * static_cast<float>(c) / 255.0f);
-        }
+        const int px = pen + g.left + gx;
+        const int c = g.coverage[static_cast<std::size_t>(gy) * g.width + gx];
+        if (c == 0 || px < 0 || px >= image.width) continue;
+        const int a = (c * alpha + 127) / 255;
+        std::uint8_t* p = image.pixel(px, y);
+        for (int k = 0; k < 3; ++k)
+          p[k] = static_cast<std::uint8_t>((p[k] * (255 - a) + src[k] * a + 127) / 255);
       }
     }
     pen += g.advance;

@@ -268,8 +268,10 @@ TEST(Content, WaterMeshReplacesTheRectangle) {
   strip.canal.water_mesh.positions_m = {{0, -60, 0}, {3000, -60, 0}, {3000, -20, 0}, {0, -20, 0}};
   strip.canal.water_mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
   r.set_run(strip);
+  EXPECT_FALSE(r.water_covers_canal());  // the bed beyond the strip: the blended pass, not the tint
   const Image mesh = draw(s, f);
   r.set_run(run());
+  EXPECT_TRUE(r.water_covers_canal());
   // Inside the strip (y = -40 m) the pixels agree; on the starboard side (y = +60 m, clear of the hull) they
   // differ.
   const auto inside = r.project(f, Eigen::Vector3d(f.pose.position_m.x() - 300.0, -40.0, 0.0));
@@ -282,6 +284,69 @@ TEST(Content, WaterMeshReplacesTheRectangle) {
   };
   EXPECT_LE(channel_sum_diff(*inside), 3);
   EXPECT_GT(channel_sum_diff(*outside), 20);
+}
+
+// The water drawn as a tint of the underwater hull, banks and bed (the default where the water covers the
+// canal) gives the picture of the blended pass over them: to a grey level in the orthographic top-down view,
+// where the water's colour is the same everywhere; in the perspective views the shine is lit at the canal's
+// vertices instead of the water surface's corners, a few levels here and there (measured at 320x180: chase
+// 98.5 % of values within 8, mean 0.56; bank 99.4 %, mean 1.1; bridge and top within 2 everywhere).
+TEST(Content, WaterTintMatchesTheBlendedPass) {
+  Renderer& r = shared_renderer();
+  ASSERT_TRUE(r.water_covers_canal());
+  const FrameState& f = states()[100];
+  for (CameraKind kind :
+       {CameraKind::kTopDown, CameraKind::kChase, CameraKind::kBridge, CameraKind::kBankSide}) {
+    SCOPED_TRACE(std::string(render::camera_name(kind)));
+    RenderSettings s = small(kind);
+    const Image tint = draw(s, f);
+    s.water_tint = false;
+    const Image pass = draw(s, f);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < tint.rgb.size(); ++k) sum += std::abs(tint.rgb[k] - pass.rgb[k]);
+    const double mean = sum / static_cast<double>(tint.rgb.size());
+    if (kind == CameraKind::kTopDown) {
+      EXPECT_GE(render::fraction_within(tint, pass, 1), 0.999);
+    } else {
+      EXPECT_GE(render::fraction_within(tint, pass, 8), 0.98);
+      EXPECT_LT(mean, 1.5);
+    }
+  }
+  // Without water, no tint either way.
+  RenderSettings dry = small(CameraKind::kChase);
+  dry.draw_water = false;
+  const Image a = draw(dry, f);
+  dry.water_tint = false;
+  EXPECT_EQ(differing_pixels(a, draw(dry, f)), 0);
+}
+
+// Looking into the end of the canal, the eye sees the water's cut face (deep water, under the tint), not the
+// land or sky through the open trough, with the tint or the blended pass.
+TEST(Content, TheCanalsOpenEndShowsItsWater) {
+  Renderer& r = shared_renderer();
+  FrameState f = states()[60];
+  f.pose.position_m.x() = 2400.0;  // 600 m before the canal's end at x = 3000 m, heading along it
+  f.pose.position_m.y() = 0.0;
+  f.pose.yaw_rad = 0.0;
+  f.forces.clear();
+  const render::RunHistory& h = run();
+  const Eigen::Vector3d end_face(h.canal.water.x_max_m, 40.0, 0.5 * h.canal.depth_m);  // clear of the hull
+  for (bool tint : {true, false}) {
+    SCOPED_TRACE(tint ? "tint" : "blended pass");
+    RenderSettings s = small(CameraKind::kChase);
+    s.draw_hud = false;
+    s.draw_lines = false;
+    s.water_tint = tint;
+    const Image image = draw(s, f);
+    const auto p = r.project(f, end_face);
+    ASSERT_TRUE(p);
+    const int x = static_cast<int>(p->x()), y = static_cast<int>(p->y());
+    ASSERT_TRUE(x >= 0 && x < kW && y >= 0 && y < kH);
+    const auto* c = image.pixel(x, y);
+    // Dark blue water (kDeepWater under the surface's tint), not the olive land or the pale sky.
+    EXPECT_GT(c[2], c[0] + 30) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
+    EXPECT_LT(c[0] + c[1] + c[2], 330) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
+  }
 }
 
 // The benchmark floor (Renderer::render_floor_hull) draws the hull the demo frame draws, nothing more or

@@ -104,6 +104,29 @@ TEST_F(CliRender, RenderOfARunFolderWithoutFfmpegStillWritesThePngs) {
   EXPECT_FALSE(fs::exists(video / "render.mp4"));
 }
 
+// A canal with a bend renders from its run folder (the resolved scene, with the centreline, loads again), and
+// its water strip follows the banks' waterline round the bend, so the water is drawn as a tint (no note
+// that it falls back to the blended pass).
+TEST_F(CliRender, ABendRendersWithTheWaterAsATint) {
+  std::ofstream(dir_ / "bend.yaml") << "format: 1\n"
+                                       "name: bend\n"
+                                       "canal:\n  width_m: 400\n  depth_over_draft: 2\n  bank_slope: 3\n"
+                                       "  centreline:\n"
+                                       "    - {kind: straight, length_m: 300}\n"
+                                       "    - {kind: arc, radius_m: 1500, turn_deg: 30}\n"
+                                       "    - {kind: straight, length_m: 300}\n"
+                                       "initial:\n  speed_kn: 8\n"
+                                       "run:\n  duration_s: 20\n  time_step_s: 0.2\n  substeps: 4\n"
+                                       "outputs:\n  interval_s: 2\n";
+  const fs::path out = dir_ / "bend_run";
+  const CliRun run =
+      run_shipsim(join({"run ", shell_quoted(dir_ / "bend.yaml"), " --out ", shell_quoted(out),
+                        " --render --size 64x36 --fps 1 --speedup 10 --no-mp4 --camera chase"}));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(count_frames(out / "render"), 3);  // t = 0, 10, 20 s
+  EXPECT_EQ(run.output.find("blended pass"), std::string::npos) << run.output;
+}
+
 TEST_F(CliRender, BadArgumentsExit2NamingTheOption) {
   const std::string run =
       join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(dir_ / "bad")});

@@ -67,6 +67,12 @@ struct RenderSettings {
   bool draw_lines = true;    // centreline, limit lines, track
   bool draw_markers = true;  // event markers
   bool draw_forces = true;   // force arrows
+  // The translucent water over the underwater hull, banks and bed as a tint of their colours instead of a
+  // blended pass over the image (about 0.7 ms of a 1280x720 frame on llvmpipe: bench_render), where the water
+  // covers the canal and the eye is above it (Renderer::water_covers_canal); the same picture within a grey
+  // level (orthographic top-down view) or a few (perspective views: the water's shine is lit at the canal's
+  // vertices instead of the surface's corners). false: always the blended pass.
+  bool water_tint = true;
   // The hull is closed and wound outward: its back faces are skipped (llvmpipe's two-sided hull pass is
   // several times slower; bench_render). Turn off for an open or inward-wound hull mesh.
   bool cull_hull_back_faces = true;
@@ -120,6 +126,12 @@ class Renderer {
 
   // The HUD panel of the last render (zero-sized when the HUD is off).
   PixelRect last_hud_rect() const;
+
+  // Whether set_run's water covers the canal: its footprint (the water mesh, or the water extent) is over
+  // every up-facing point of the static meshes below the still-water plane, to 0.5 m. Then the water can be
+  // drawn as a tint (RenderSettings::water_tint); else it is always the blended pass. False before set_run
+  // and without static meshes.
+  bool water_covers_canal() const;
 
   const RenderSettings& settings() const;
   void set_camera(const CameraSettings& camera);
