@@ -482,6 +482,8 @@ struct Renderer::Impl {
   double land_a = 0.0, land_bx = 0.0, land_by = 0.0;
   std::array<std::uint8_t, 3> land_rgb{};
   void set_background(const Camera& cam);
+  // Resolves the multisampled framebuffer into OSMesa's buffer (when there is one) and waits for the frame.
+  void resolve_and_finish();
   void read_back(Image& image);
   void draw_overlays(Image& image, const FrameState& frame, const Camera& cam);
   void draw_hud(Image& image, const FrameState& frame);
@@ -1260,15 +1262,20 @@ void Renderer::Impl::set_background(const Camera& cam) {
   land_background = true;
 }
 
-void Renderer::Impl::read_back(Image& image) {
-  const int W = settings.width_px, H = settings.height_px;
+void Renderer::Impl::resolve_and_finish() {
   if (fbo != 0) {
+    const int W = settings.width_px, H = settings.height_px;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
+}
+
+void Renderer::Impl::read_back(Image& image) {
+  const int W = settings.width_px, H = settings.height_px;
+  resolve_and_finish();
   // OSMesa's rows come bottom-up: flip once, compositing the sky behind premultiplied pixels (alpha < 255)
   // and dropping alpha.
   if (image.width != W || image.height != H) image = Image(W, H);
@@ -1459,13 +1466,7 @@ void Renderer::render_floor_hull(const FrameState& frame, Image& image) {
   glBindVertexArray(m.hull.vao);
   glDrawElements(GL_TRIANGLES, m.hull.index_count, GL_UNSIGNED_INT, nullptr);
   glDisable(GL_CULL_FACE);
-  if (m.fbo != 0) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  glFinish();
+  m.resolve_and_finish();
   // The plain copy out (bottom row first -> top row first, RGBA -> RGB), as bench_render's raw floors do.
   if (image.width != W || image.height != H) image = Image(W, H);
   for (int y = 0; y < H; ++y) {

@@ -320,6 +320,20 @@ TEST(Content, WaterTintMatchesTheBlendedPass) {
   EXPECT_EQ(differing_pixels(a, draw(dry, f)), 0);
 }
 
+// Multisampling (its own framebuffer, resolved into OSMesa's before the read-back) draws the same picture
+// with smoothed edges: nearly every value as without it, some edge pixels not.
+TEST(Content, MultisampledFrameIsTheSamePictureSmoothed) {
+  RenderSettings s = small(CameraKind::kChase);
+  s.msaa_samples = 4;
+  Renderer msaa(s);
+  msaa.set_run(run());
+  const FrameState& f = states()[100];
+  const Image smooth = msaa.render(f);
+  const Image plain = draw(small(CameraKind::kChase), f);
+  EXPECT_GE(render::fraction_within(smooth, plain, 8), 0.95);
+  EXPECT_GT(differing_pixels(smooth, plain, 8), 50);
+}
+
 // Looking into the end of the canal, the eye sees the water's cut face (deep water, under the tint), not the
 // land or sky through the open trough, with the tint or the blended pass.
 TEST(Content, TheCanalsOpenEndShowsItsWater) {
