@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -350,18 +349,26 @@ Vector3d fill_direction() {
   return Vector3d(-sun.x(), -sun.y(), 0.35).normalized();
 }
 
+// A colour on a surface facing up (normal earth -z) as kMeshVertex lights it, with `specular` shine seen from
+// to_eye (unit vector towards the eye): the water's colour, and the land's (no shine).
+Rgba lit_facing_up(const Rgba& colour, double specular, const Vector3d& to_eye) {
+  const Vector3d n(0.0, 0.0, -1.0);
+  const double diffuse = std::max(n.dot(sun_direction()), 0.0);
+  const double fill = std::max(n.dot(fill_direction()), 0.0);  // 0: the fill light is below the horizon
+  const double spec =
+      specular > 0.0
+          ? specular * std::pow(std::max(n.dot((sun_direction() + to_eye).normalized()), 0.0), 48.0)
+          : 0.0;
+  const double shade = 0.34 + 0.56 * diffuse + 0.22 * fill;
+  auto channel = [&](float c) { return static_cast<float>(std::min(c * shade + spec, 1.0)); };
+  return {channel(colour.r), channel(colour.g), channel(colour.b), colour.a};
+}
+
 // The water surface's colour and alpha at q (earth frame, z = 0) as kMeshVertex lights it (normal up,
 // kWaterSpecular shine).
 Rgba lit_water(const Camera& cam, const Vector3d& q_E) {
-  const Vector3d n(0.0, 0.0, -1.0);
   const Vector3d to_eye = cam.orthographic ? Vector3d(-cam.view_dir) : Vector3d((cam.eye - q_E).normalized());
-  const double diffuse = std::max(n.dot(sun_direction()), 0.0);
-  const double fill = std::max(n.dot(fill_direction()), 0.0);
-  const double spec =
-      kWaterSpecular * std::pow(std::max(n.dot((sun_direction() + to_eye).normalized()), 0.0), 48.0);
-  const double shade = 0.34 + 0.56 * diffuse + 0.22 * fill;
-  auto channel = [&](float c) { return static_cast<float>(std::min(c * shade + spec, 1.0)); };
-  return {channel(kWater.r), channel(kWater.g), channel(kWater.b), kWater.a};
+  return lit_facing_up(kWater, kWaterSpecular, to_eye);
 }
 
 }  // namespace
@@ -692,47 +699,9 @@ void Renderer::Impl::upload_run() {
     indices.reserve(mesh.triangles.size() * 3);
     for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
     if (mesh.flat_shaded && mesh.normals.empty()) expand_flat(vertices, indices);
-    if (split) {
-      // Which side is up for the coverage check: a closed mesh's winding tells its outside (outward, or
-      // inward when its signed volume is negative); an open surface may be seen from either side.
-      int outside = 0;  // +1 wound outward, -1 inward, 0 open
-      {
-        std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-        double volume6 = 0.0;
-        for (const auto& t : mesh.triangles) {
-          for (int e = 0; e < 3; ++e) {
-            const std::uint32_t i = t[static_cast<std::size_t>(e)],
-                                j = t[static_cast<std::size_t>((e + 1) % 3)];
-            ++uses[{std::min(i, j), std::max(i, j)}];
-          }
-          const Vector3d& a = mesh.positions_m[t[0]];
-          volume6 += a.dot(mesh.positions_m[t[1]].cross(mesh.positions_m[t[2]]));
-        }
-        const bool closed = !uses.empty() && std::all_of(uses.begin(), uses.end(),
-                                                         [](const auto& u) { return u.second == 2; });
-        if (closed && volume6 != 0.0) outside = volume6 > 0.0 ? 1 : -1;
-      }
-      vertices = split_at_waterline(vertices, indices);
-      indices.resize(vertices.size());
-      for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<GLuint>(i);
-      for (std::size_t t = 0; t + 2 < vertices.size(); t += 3) {
-        if (vertices[t].under_water == 0.0f) continue;
-        auto at = [&](std::size_t k) {
-          const float* q = vertices[t + k].position;
-          return Vector3d(q[0], q[1], q[2]);
-        };
-        bool covered = true;
-        for (std::size_t k = 0; k < 3 && covered; ++k) {
-          covered = footprint.contains(at(k).head<2>() + offset.head<2>(), kFootprintTolerance_m);
-        }
-        if (!covered) {
-          for (std::size_t k = 0; k < 3; ++k) vertices[t + k].under_water = 0.0f;
-          const Vector3d face = (at(1) - at(0)).cross(at(2) - at(0));
-          const bool up_facing = outside != 0 ? outside * face.z() < -0.1 * face.norm()  // earth z is down
-                                              : std::abs(face.z()) > 0.1 * face.norm();
-          if (up_facing) water_over_static = false;
-        }
-      }
+    if (split &&
+        !detail::tint_static_mesh(mesh, vertices, indices, footprint, offset, kFootprintTolerance_m)) {
+      water_over_static = false;
     }
     out.upload(vertices, indices, GL_STATIC_DRAW);
   };
@@ -1238,12 +1207,10 @@ void Renderer::Impl::set_background(const Camera& cam) {
   if (run.canal.meshes.empty() || settings.camera.kind == CameraKind::kCrossSection) return;
   const double z_land = land_z_m + 0.02;
   if (!(cam.eye.z() < z_land)) return;  // the eye at or below the land: draw the mesh
-  const Vector3d sun = sun_direction();
-  const double diffuse = std::max(-sun.z(), 0.0);  // n = (0, 0, -1); the fill light is below the horizon
-  const double shade = 0.34 + 0.56 * diffuse;
-  const double c[3] = {kLand.r * shade, kLand.g * shade, kLand.b * shade};
+  const Rgba lit = lit_facing_up(kLand, 0.0, -cam.view_dir);
   for (std::size_t k = 0; k < 3; ++k) {
-    land_rgb[k] = static_cast<std::uint8_t>(std::clamp(std::lround(std::min(c[k], 1.0) * 255.0), 0L, 255L));
+    const float c = k == 0 ? lit.r : k == 1 ? lit.g : lit.b;
+    land_rgb[k] = static_cast<std::uint8_t>(std::clamp(std::lround(c * 255.0f), 0L, 255L));
   }
   const double W = settings.width_px, H = settings.height_px;
   if (cam.orthographic) {

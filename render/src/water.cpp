@@ -28,6 +28,19 @@ Vertex waterline_point(const Vertex& a, const Vertex& b) {
   return v;
 }
 
+// How many triangles use each edge (vertex index pairs, smaller first).
+std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_uses(
+    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& t : triangles) {
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::uint32_t i = t[e], j = t[(e + 1) % 3];
+      ++uses[{std::min(i, j), std::max(i, j)}];
+    }
+  }
+  return uses;
+}
+
 }  // namespace
 
 std::vector<Vertex> split_at_waterline(const std::vector<Vertex>& v, const std::vector<GLuint>& idx) {
@@ -73,6 +86,45 @@ std::vector<Vertex> split_at_waterline(const std::vector<Vertex>& v, const std::
   return out;
 }
 
+bool tint_static_mesh(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint>& indices,
+                      const Footprint& footprint, const Vector3d& origin_m, double tolerance_m) {
+  // Which side is up for the coverage: a closed mesh's winding tells its outside (outward, or inward when its
+  // signed volume is negative); an open surface may be seen from either side.
+  int outside = 0;  // +1 wound outward, -1 inward, 0 open
+  {
+    const auto uses = edge_uses(mesh.triangles);
+    double volume6 = 0.0;
+    for (const auto& t : mesh.triangles) {
+      volume6 += mesh.positions_m[t[0]].dot(mesh.positions_m[t[1]].cross(mesh.positions_m[t[2]]));
+    }
+    const bool closed =
+        !uses.empty() && std::all_of(uses.begin(), uses.end(), [](const auto& u) { return u.second == 2; });
+    if (closed && volume6 != 0.0) outside = volume6 > 0.0 ? 1 : -1;
+  }
+  vertices = split_at_waterline(vertices, indices);
+  indices.resize(vertices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<GLuint>(i);
+  bool covered_all = true;
+  for (std::size_t t = 0; t + 2 < vertices.size(); t += 3) {
+    if (vertices[t].under_water == 0.0f) continue;
+    auto at = [&](std::size_t k) {
+      const float* q = vertices[t + k].position;
+      return Vector3d(q[0], q[1], q[2]);
+    };
+    bool covered = true;
+    for (std::size_t k = 0; k < 3 && covered; ++k) {
+      covered = footprint.contains(at(k).head<2>() + origin_m.head<2>(), tolerance_m);
+    }
+    if (covered) continue;
+    for (std::size_t k = 0; k < 3; ++k) vertices[t + k].under_water = 0.0f;
+    const Vector3d face = (at(1) - at(0)).cross(at(2) - at(0));
+    const bool up_facing = outside != 0 ? outside * face.z() < -0.1 * face.norm()  // earth z is down
+                                        : std::abs(face.z()) > 0.1 * face.norm();
+    if (up_facing) covered_all = false;
+  }
+  return covered_all;
+}
+
 Footprint Footprint::of(const StaticGeometry& canal) {
   Footprint f;
   if (!canal.water_mesh.triangles.empty()) {
@@ -112,15 +164,8 @@ bool Footprint::contains(const Vector2d& p, double tolerance_m) const {
 }
 
 std::vector<std::pair<Vector2d, Vector2d>> Footprint::boundary() const {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-  for (const auto& t : triangles) {
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t i = t[static_cast<std::size_t>(e)], j = t[static_cast<std::size_t>((e + 1) % 3)];
-      ++uses[{std::min(i, j), std::max(i, j)}];
-    }
-  }
   std::vector<std::pair<Vector2d, Vector2d>> out;
-  for (const auto& [edge, count] : uses) {
+  for (const auto& [edge, count] : edge_uses(triangles)) {
     if (count == 1) out.emplace_back(points_m[edge.first], points_m[edge.second]);
   }
   return out;

@@ -34,6 +34,14 @@ struct Footprint {
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boundary() const;
 };
 
+// Splits a static mesh's uploaded vertices and indices (renderer frame = earth minus origin_m; from `mesh`,
+// whose triangles tell whether it is closed and which way it is wound) at the still-water plane
+// (split_at_waterline), and keeps the water tint (under_water) only on the pieces below it that the footprint
+// covers, to tolerance_m. Returns whether it covers every up-facing one (a closed mesh's winding says which
+// side is up; an open surface counts either side): hidden faces, as a bank solid's bottom, may reach beyond.
+bool tint_static_mesh(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint>& indices,
+                      const Footprint& footprint, const Eigen::Vector3d& origin_m, double tolerance_m);
+
 // The water's open faces: where the outline of the water crosses the channel (a canal's ends), the vertical
 // face of the water under that edge, from the surface down to the static meshes' profile in its plane, so
 // that the eye does not look through the end of the trough at the land or sky. Triangles (three vertices
