@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM sent to a running shipsim run / sweep (engine/shipsim/interrupt.hpp): the step in
+// SIGINT and SIGTERM sent to a running shipsim run / sweep (shipsim/interrupt.hpp): the step in
 // progress finishes, the outputs are written whole with status "interrupted", the exit code is 128 + the
 // signal (130, 143); a sweep keeps only whole lines of finished cases and --resume completes it to the same
 // bytes as an uninterrupted sweep. Each test polls for the process's first output instead of sleeping.
