@@ -7,6 +7,8 @@ add_library(hydro
   src/squat.cpp
   src/surge.cpp
   src/derivatives.cpp
+  src/manoeuvring.cpp
+  src/force_model.cpp
   src/nomoto.cpp
   src/reference_integrator.cpp
   src/wall_effect.cpp

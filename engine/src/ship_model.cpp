@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "hydro/kappa.hpp"
 #include "hydro/nomoto.hpp"
@@ -91,6 +92,7 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
         parameters.kappa_m = roll_gyradius(ship);
         parameters.damping_ratio = ship.roll.damping_ratio;
         parameters.quadratic_damping_N_m_s2 = ship.roll.quadratic_damping_N_m_s2;
+        parameters.gravity_m_s2 = environment.gravity_m_s2;
         return hydro::RollModel(parameters);
       }()) {
   const ShipConfig& c = config_;
@@ -210,6 +212,54 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   pitch_stiffness_N_m_ = mass_kg_ * g * longitudinal_gm_m_;
   pitch_damping_N_m_s_ =
       2 * c.vertical.pitch_damping_ratio * std::sqrt(pitch_stiffness_N_m_ * pitch_inertia_kg_m2_);
+
+  // The force model: the manoeuvring model, the bank model, heave/pitch with squat, roll.
+  hydro::ShipForceModelParts parts;
+  parts.mass_kg = mass_kg_;
+  parts.density_kg_m3 = rho;
+  if (c.hydro.kind == HydroModelKind::kLinearDerivatives) {
+    parts.manoeuvring = std::make_unique<hydro::LinearDerivativeModel>(derivatives_, c.hydro.surge, surge_);
+  } else {
+    hydro::NomotoParameters nomoto;
+    nomoto.K_per_s = nomoto_K_per_s_;
+    nomoto.T_s = nomoto_T_s_;
+    nomoto.pivot_point_m = pivot_point_m_;
+    nomoto.sway_time_s = nomoto_sway_time_s_;
+    nomoto.rudder_force_N_per_rad = rudder_force_N_per_rad_;
+    parts.manoeuvring = std::make_unique<hydro::NomotoModel>(nomoto, derivatives_, c.hydro.surge, surge_);
+  }
+  if (c.hydro.wall_effect) {
+    hydro::WallEffectSettings wall;
+    wall.length_m = L;
+    wall.beam_m = B;
+    wall.draft_m = d;
+    wall.density_kg_m3 = rho;
+    wall.mode = c.hydro.wall_table;
+    wall.width_correction = c.hydro.wall_width_correction;
+    wall.depth_correction = c.hydro.wall_depth_correction;
+    parts.bank = std::make_unique<hydro::MatsumuraBankModel>(wall);
+  }
+  parts.squat.formula = c.vertical.squat;
+  parts.squat.ship.length_pp_m = L;
+  parts.squat.ship.breadth_m = B;
+  parts.squat.ship.draft_m = d;
+  parts.squat.ship.block_coefficient = c.Cb;
+  parts.squat.ship.gravity_m_s2 = g;
+  parts.squat.speed_resolution_m_s = 0.002 * U;
+  if (c.vertical.enabled) {
+    hydro::HeavePitchParameters heave_pitch;
+    heave_pitch.heave_stiffness_N_m = heave_stiffness_N_m_;
+    heave_pitch.heave_damping_N_s_m = heave_damping_N_s_m_;
+    heave_pitch.heave_mass_kg = heave_mass_kg_;
+    heave_pitch.pitch_stiffness_N_m = pitch_stiffness_N_m_;
+    heave_pitch.pitch_damping_N_m_s = pitch_damping_N_m_s_;
+    heave_pitch.pitch_inertia_kg_m2 = pitch_inertia_kg_m2_;
+    parts.heave_pitch = heave_pitch;
+  }
+  if (c.roll.enabled) parts.roll = roll_;
+  parts.points.p_GR_B_m = p_GR_B_m_;
+  parts.points.hull_force_z_B_m = hull_force_z_B_m_;
+  force_model_ = std::make_shared<const hydro::ShipForceModel>(std::move(parts));
 
   // Collision hull: deck and keel corners at stations along the length (a convex set: the half-breadths are
   // concave in x). Keel flat breadth B (2 Cm - 1) (Nasu's B_bt at the draft).

@@ -152,18 +152,12 @@ Kinematics kinematics(const btRigidBody& body, const btVector3& velocity, const 
   return k;
 }
 
-// Everything the force model computes for one state.
+// One evaluation of the force model with the canal query it was made at.
 struct ForceModelOutput {
-  // Accelerations in the manoeuvring axes: u', v' (m/s^2), w' vertical (m/s^2), p', q', r' (rad/s^2).
-  double u_dot = 0, v_dot = 0, w_dot = 0, p_dot = 0, q_dot = 0, r_dot = 0;
-  Wrench hull, rudder, wall, hydrostatic, roll_restoring, squat;
+  hydro::ForceBreakdown forces;  // accelerations and forces by component (hydro/force_model.hpp)
   CanalLocation location;
-  double offset_centre_m = 0;  // from the local channel centre (m)
-  double width_m = 0;          // local width at half draft (m)
-  double depth_m = 0;          // local depth (m)
-  double heading_rel_axis_rad = 0;
-  double squat_sinkage_m = 0, squat_trim_rad = 0, squat_max_m = 0;
-  double propeller_force_N = 0;  // X_P, surge (N, + forward); 0 unless SurgeModel::kPropulsion
+  double heading_rel_axis_rad = 0;  // wrapped to (-pi, pi]; only when evaluate(..., all_outputs = true)
+  double depth_m = 0;               // local depth (m)
 };
 
 }  // namespace
@@ -198,10 +192,7 @@ struct Simulation::Impl {
 
   // Per-substep caches (no allocation in the loop).
   std::size_t canal_hint = 0;
-  double wall_width_cached_m = -1, wall_depth_cached_m = -1, wall_factor = 1;
-  hydro::WallRangeFlags wall_setup_flags;
-  double squat_speed_cached_m_s = -1, squat_depth_cached_m = -1;
-  double squat_sinkage_m = 0, squat_trim_rad = 0, squat_max_m = 0;
+  hydro::ForceModelMemory force_memory;  // the force model's caches (bank wall effect, squat)
   double channel_area_m2 = 0;
   double half_width_half_draft_m = 0;  // axis to either bank at z = d/2 (m)
   double canal_depth_m = 0;            // still-water depth (m)
@@ -252,7 +243,6 @@ struct Simulation::Impl {
   // all_outputs: also the heading relative to the axis (needs k's heading; the substeps skip it unless the
   // wall table needs it).
   ForceModelOutput evaluate(const Kinematics& k, double rudder_rad, bool all_outputs = true);
-  void update_squat(double speed_m_s, double depth_m);
   void pre_tick();
   void post_tick();
   void refresh();
@@ -410,192 +400,52 @@ Simulation::Impl::~Impl() {
   canal_bodies.reset();
 }
 
-void Simulation::Impl::update_squat(double speed_m_s, double depth_m) {
-  if (config.ship.vertical.squat == SquatFormula::kNone) return;
-  if (!std::isfinite(speed_m_s)) return;  // a diverged state: the guards stop the run at the step's end
-  if (std::abs(speed_m_s - squat_speed_cached_m_s) < 0.002 * model.speed_m_s() &&
-      depth_m == squat_depth_cached_m) {
-    return;
-  }
-  squat_speed_cached_m_s = speed_m_s;
-  squat_depth_cached_m = depth_m;
-  const ShipConfig& ship_config = config.ship;
-  hydro::SquatInputs inputs;
-  inputs.length_pp_m = ship_config.L_m;
-  inputs.breadth_m = ship_config.B_m;
-  inputs.draft_m = ship_config.d_m;
-  inputs.block_coefficient = ship_config.Cb;
-  inputs.water_depth_m = depth_m;
-  inputs.speed_m_s = speed_m_s;
-  inputs.channel_area_m2 = channel_area_m2;
-  squat_sinkage_m = squat_trim_rad = squat_max_m = 0;
-  if (depth_m <= ship_config.d_m) return;  // no squat formula for water shallower than the draft
-  try {
-    const hydro::SquatResult squat = ship_config.vertical.squat == SquatFormula::kIcorels
-                                         ? hydro::squat_icorels(inputs)
-                                         : hydro::squat_barrass(inputs);
-    squat_sinkage_m = squat.midship_m;
-    squat_trim_rad = squat.pitch_rad(ship_config.L_m);
-    squat_max_m = squat.max_m;
-    if (!squat.within_validity && !result.summary.squat_outside_validity) {
-      result.summary.squat_outside_validity = true;
-      result.summary.squat_validity_note = squat.validity_note;
-    }
-  } catch (const std::domain_error& error) {
-    if (!result.summary.squat_outside_validity) {
-      result.summary.squat_outside_validity = true;
-      result.summary.squat_validity_note = error.what();
-    }
-  }
-}
-
 ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, bool all_outputs) {
   ForceModelOutput out;
-  const ShipConfig& sc = config.ship;
-  const HydroModelConfig& hc = sc.hydro;
-  const hydro::DimensionalDerivatives& dd = model.derivatives();
-  const double L = sc.L_m, B = sc.B_m, d = sc.d_m;
-  const double M = model.mass_kg();
-  const double U0 = model.speed_m_s();
-
   // Canal geometry at G, widths at half draft. The canal has one cross-section along its whole length
   // (CanalGeometry::depth_m and half_width_at_depth_m do not depend on the station), so the section values
   // are cached at construction and only the projection onto the axis runs per substep. A canal whose section
   // varies along the axis would call canal.local(...) here instead.
   out.location = canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
-  out.width_m = 2 * half_width_half_draft_m;
-  out.offset_centre_m = out.location.offset_m;
   out.depth_m = canal_depth_m;
   const CanalLocation& location = out.location;
   if (all_outputs) out.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
 
-  // With the propulsion surge model the sway-yaw forces follow the current speed (ShipModel::surge()):
-  // linear damping with u / U, rudder and wall with (u / U)^2.
-  const bool propelled = hc.surge == SurgeModel::kPropulsion;
-  const double speed_scale = propelled ? std::max(k.u, 0.0) / U0 : 1.0;
-  const double speed_scale2 = speed_scale * speed_scale;
-
-  // Bank effect (Matsumura table 2-1 with width and depth factors at the local b/B, h/d).
-  double Y_w = 0, N_w = 0;
-  if (hc.wall_effect) {
-    if (out.width_m != wall_width_cached_m || out.depth_m != wall_depth_cached_m) {
-      wall_width_cached_m = out.width_m;
-      wall_depth_cached_m = out.depth_m;
-      wall_setup_flags = {};
-      wall_factor = 1;
-      if (hc.wall_width_correction)
-        wall_factor *= hydro::width_factor(out.width_m / B, &wall_setup_flags.width_outside_table);
-      if (hc.wall_depth_correction)
-        wall_factor *= hydro::depth_factor(out.depth_m / d, &wall_setup_flags.depth_outside_table);
-    }
-    const double y_over_B = out.offset_centre_m / B;
-    hydro::WallCoefficients coefficients;
-    if (hc.wall_table == WallForceTable::kBeta0Row) {
-      coefficients = hydro::matsumura_wall_coefficients(y_over_B, 0.0);
-    } else {
-      // Heading relative to the axis from the sines and cosines: sin(psi - a), cos(psi - a).
-      const double axis = location.axis_heading_rad;
-      const double ca = std::cos(axis), sa = std::sin(axis);
-      const double beta = std::atan2(k.sin_psi * ca - k.cos_psi * sa, k.cos_psi * ca + k.sin_psi * sa);
-      coefficients = hydro::matsumura_wall_increment(y_over_B, beta);
-    }
-    result.summary.wall_flags |= coefficients.flags;
-    result.summary.wall_flags |= wall_setup_flags;
-    const double dynamic_pressure =
-        0.5 * config.environment.water_density_kg_m3 * U0 * U0 * speed_scale * speed_scale;
-    Y_w = coefficients.C_L * wall_factor * dynamic_pressure * L * d;
-    N_w = coefficients.C_N * wall_factor * dynamic_pressure * L * L * d;
+  const hydro::ShipForceModel& force_model = model.force_model();
+  hydro::Waterway waterway;
+  waterway.offset_from_centre_m = location.offset_m;
+  waterway.width_m = 2 * half_width_half_draft_m;
+  waterway.depth_m = canal_depth_m;
+  waterway.cross_section_m2 = channel_area_m2;
+  if (force_model.bank() && force_model.bank()->uses_heading()) {
+    // Heading relative to the axis from the sines and cosines: sin(psi - a), cos(psi - a).
+    const double ca = std::cos(location.axis_heading_rad), sa = std::sin(location.axis_heading_rad);
+    waterway.heading_rel_axis_rad =
+        std::atan2(k.sin_psi * ca - k.cos_psi * sa, k.cos_psi * ca + k.sin_psi * sa);
   }
+  hydro::ShipMotion motion;
+  motion.u_m_s = k.u;
+  motion.v_m_s = k.v;
+  motion.w_m_s = k.w;
+  motion.p_rad_s = k.p;
+  motion.q_rad_s = k.q;
+  motion.r_rad_s = k.r;
+  motion.heave_m = k.position_m.z() - model.static_G_depth_m();
+  motion.sin_roll = k.sin_roll;
+  motion.sin_pitch = k.sin_pitch;
+  hydro::Orders orders;
+  orders.rudder_rad = delta;
+  const double astern_at_s = config.control.full_astern_at_s;
+  orders.time_since_astern_order_s = astern_at_s >= 0 ? time_s() - astern_at_s : -1.0;
 
-  // Sway and yaw.
-  const double Y_R = model.rudder_force_N_per_rad() * delta * speed_scale2;
-  if (hc.kind == HydroModelKind::kLinearDerivatives) {
-    // Matsumura 1977 eqs. (10): (m - Y_vdot) v' = Y_v v + (Y_r - m u) r + Y_delta delta + Y_w, etc.
-    out.v_dot = (speed_scale * (dd.Y_v_N_s_per_m * k.v + dd.Y_r_minus_mu_N_s * k.r) + Y_R + Y_w) /
-                dd.m_minus_Yvdot_kg;
-    out.r_dot = (speed_scale * (dd.N_v_N_s * k.v + dd.N_r_N_m_s * k.r) +
-                 speed_scale2 * dd.N_delta_N_m_per_rad * delta + N_w) /
-                dd.Iz_minus_Nrdot_kg_m2;
-  } else {
-    // Nomoto: T r' + r = K delta (+ the wall moment over the yaw inertia); sway v = -l_p r (Motora eqs.
-    // 5-10), relaxing towards it with the sway damping time, plus the wall side force over the sway mass.
-    // At speed u: K u/U and T U/u.
-    const double T = model.nomoto_T_s();
-    out.r_dot = speed_scale * (speed_scale * model.nomoto_K_per_s() * delta - k.r) / T +
-                N_w / dd.Iz_minus_Nrdot_kg_m2;
-    const double v_pivot = -model.pivot_point_m() * k.r;
-    out.v_dot = -model.pivot_point_m() * out.r_dot +
-                speed_scale * (v_pivot - k.v) / model.nomoto_sway_time_s() + Y_w / dd.m_minus_Yvdot_kg;
-  }
-  switch (hc.surge) {
-    case SurgeModel::kMatsumuraXZero:
-      out.u_dot = k.r * k.v;
-      break;
-    case SurgeModel::kHoldSpeed:
-      out.u_dot = (U0 - k.u) / 2.0;
-      break;
-    case SurgeModel::kPropulsion: {
-      // (m + m_x) u' = (m + m_y) v r - R(u) + X_P(t) (hydro/surge.hpp).
-      const hydro::SurgeParameters& sp = model.surge();
-      const double astern_at_s = config.control.full_astern_at_s;
-      const double since_order_s = astern_at_s >= 0 ? time_s() - astern_at_s : -1.0;
-      out.propeller_force_N = hydro::propulsive_force_N(sp, since_order_s);
-      out.u_dot = (dd.m_minus_Yvdot_kg * k.v * k.r - hydro::resistance_N(sp, k.u) + out.propeller_force_N) /
-                  sp.surge_mass_kg();
-      break;
-    }
-  }
+  out.forces = force_model.evaluate(motion, waterway, orders, force_memory);
 
-  // Lateral forces at their points of action: the total side force M (v' + u r) splits into the rudder's
-  // (at the rudder's centre) and the hull's (incl. the wall's, at half draft).
-  const double Y_total = M * (out.v_dot + k.u * k.r);
-  const double Y_hull_and_wall = Y_total - Y_R;
-  const double z_H = model.hull_force_z_B_m();
-  const double z_R = model.p_GR_B_m().z();
-  out.rudder.fy_N = Y_R;
-  out.rudder.mx_N_m = -z_R * Y_R;
-  out.rudder.mz_N_m = model.p_GR_B_m().x() * Y_R;
-  out.wall.fy_N = Y_w;
-  out.wall.mx_N_m = -z_H * Y_w;
-  out.wall.mz_N_m = N_w;
-  out.hull.fx_N = M * (out.u_dot - k.r * k.v);
-  out.hull.fy_N = Y_hull_and_wall - Y_w;
-  out.hull.mx_N_m = -z_H * out.hull.fy_N;
-  out.hull.mz_N_m = dd.Iz_minus_Nrdot_kg_m2 * out.r_dot - N_w - out.rudder.mz_N_m;
-
-  // Heave and pitch about the floating equilibrium, shifted by squat.
-  const VerticalConfig& vc = sc.vertical;
-  const double speed = std::sqrt(k.u * k.u + k.v * k.v);
-  update_squat(speed, out.depth_m);
-  out.squat_sinkage_m = squat_sinkage_m;
-  out.squat_trim_rad = squat_trim_rad;
-  out.squat_max_m = squat_max_m;
-  const double heave_error_m = k.position_m.z() - model.static_G_depth_m();
-  if (vc.enabled) {
-    out.hydrostatic.fz_N = -model.heave_stiffness_N_m() * heave_error_m - model.heave_damping_N_s_m() * k.w;
-    out.squat.fz_N = model.heave_stiffness_N_m() * squat_sinkage_m;
-    out.w_dot = (out.hydrostatic.fz_N + out.squat.fz_N) / model.heave_mass_kg();
-    out.hydrostatic.my_N_m = -model.pitch_stiffness_N_m() * k.sin_pitch - model.pitch_damping_N_m_s() * k.q;
-    out.squat.my_N_m = model.pitch_stiffness_N_m() * std::sin(squat_trim_rad);
-    out.q_dot = (out.hydrostatic.my_N_m + out.squat.my_N_m) / model.pitch_inertia_kg_m2();
-  } else {
-    // Locked: deadbeat back to the static draft and even keel within one substep (semi-implicit Euler).
-    const double h = substep_s;
-    out.w_dot = -(heave_error_m + k.w * h) / (h * h);
-    out.q_dot = -(std::asin(k.sin_pitch) + k.q * h) / (h * h);
-  }
-
-  // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; MODELS.md section 3).
-  if (sc.roll.enabled) {
-    // -M g GM sin(phi) (hydro::RollModel's restoring, from sin(phi) directly) plus its damping.
-    const hydro::RollParameters& roll = model.roll().parameters();
-    out.roll_restoring.mx_N_m =
-        -roll.mass_kg * hydro::kGravity_m_s2 * roll.gm_m * k.sin_roll + model.roll().damping_moment_N_m(k.p);
-    const double external = out.hull.mx_N_m + out.wall.mx_N_m + out.rudder.mx_N_m;
-    out.p_dot = (out.roll_restoring.mx_N_m + external) / model.roll().inertia_kg_m2();
-  } else {
-    const double h = substep_s;
-    out.p_dot = -(std::asin(k.sin_roll) + k.p * h) / (h * h);
+  // The models' range notes, once per run.
+  RunSummary& summary = result.summary;
+  summary.wall_flags |= out.forces.bank_flags;
+  if (!out.forces.squat_within_validity && !summary.squat_outside_validity) {
+    summary.squat_outside_validity = true;
+    summary.squat_validity_note = force_memory.squat.validity_note;
   }
   return out;
 }
@@ -613,7 +463,7 @@ void Simulation::Impl::pre_tick() {
   const double delta = !config.ship.rudder_actuator.ideal ? delta_before
                        : substep_count == 0               ? delta_after
                                                           : 0.5 * (delta_before + delta_after);
-  ForceModelOutput out = evaluate(k, delta, false);
+  hydro::ForceBreakdown out = evaluate(k, delta, false).forces;
   // Locked degrees of freedom: deadbeat back to the static draft / even keel / upright within one substep of
   // Bullet's own update (semi-implicit Euler on its velocities).
   {
@@ -836,15 +686,14 @@ ControlInput Simulation::Impl::control_input(const Kinematics& k, const ForceMod
   in.surge_velocity_m_s = k.u;
   in.lateral_offset_m = forces.location.offset_m;
   in.track_displacement_m = forces.location.offset_m - start_offset_m;
-  in.wall_yaw_moment_N_m = forces.wall.mz_N_m;
-  // The yaw derivatives at the current speed, as evaluate() applies them (the propulsion surge model scales
-  // the damping with u / U and the rudder with (u / U)^2; the wall moment above is already at the speed).
-  const hydro::DimensionalDerivatives& dd = model.derivatives();
-  const double speed_scale =
-      config.ship.hydro.surge == SurgeModel::kPropulsion ? std::max(k.u, 0.0) / model.speed_m_s() : 1.0;
-  in.N_v_N_s = speed_scale * dd.N_v_N_s;
-  in.N_r_N_m_s = speed_scale * dd.N_r_N_m_s;
-  in.N_delta_N_m = speed_scale * speed_scale * dd.N_delta_N_m_per_rad;
+  in.wall_yaw_moment_N_m = forces.forces.bank.mz_N_m;
+  // The yaw derivatives at the current speed, as the force model applies them (the propulsion surge model
+  // scales the damping with u / U and the rudder with (u / U)^2; the wall moment above is already at the
+  // speed).
+  const hydro::YawDerivatives yaw = model.force_model().manoeuvring().yaw_derivatives(k.u);
+  in.N_v_N_s = yaw.N_v_N_s;
+  in.N_r_N_m_s = yaw.N_r_N_m_s;
+  in.N_delta_N_m = yaw.N_delta_N_m;
   return in;
 }
 
@@ -871,15 +720,17 @@ void Simulation::Impl::record() {
   sample.r_rad_s = k.r;
   sample.rudder_rad = rudder.angle_rad();
   sample.rudder_command_rad = rudder_command_rad;
-  sample.hull = out.hull;
-  sample.rudder = out.rudder;
-  sample.wall = out.wall;
-  sample.hydrostatic = out.hydrostatic;
-  sample.roll_restoring = out.roll_restoring;
-  sample.squat = out.squat;
-  sample.squat_sinkage_m = out.squat_sinkage_m;
-  sample.squat_trim_rad = out.squat_trim_rad;
-  sample.ukc_predicted_m = out.depth_m - config.ship.d_m - out.squat_max_m;
+  const hydro::ForceBreakdown& forces = out.forces;
+  sample.hull = forces.hull;
+  sample.rudder = forces.rudder;
+  sample.propeller = forces.propeller;
+  sample.wall = forces.bank;
+  sample.hydrostatic = forces.hydrostatic;
+  sample.roll_restoring = forces.roll;
+  sample.squat = forces.squat;
+  sample.squat_sinkage_m = forces.squat_sinkage_m;
+  sample.squat_trim_rad = forces.squat_trim_rad;
+  sample.ukc_predicted_m = out.depth_m - config.ship.d_m - forces.squat_max_m;
   const HullClearance& clearance = step_clearance;
   sample.ukc_m = clearance.bed_m;
   sample.port_clearance_m = clearance.port_bank_m;

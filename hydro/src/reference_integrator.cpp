@@ -74,22 +74,6 @@ TrajectorySample sample_of(const ReferenceState& s, double rudder_rad, const Wal
   return out;
 }
 
-// The body-frame accelerations u', v', r' (Matsumura 1977 eqs. 7-9, surge held: u' = r v); position rates
-// zero.
-ReferenceState accelerations(const DimensionalDerivatives& d, const ReferenceState& s, double rudder_rad,
-                             const WallForce& wall) noexcept {
-  ReferenceState rate;
-  rate.t_s = 1.0;
-  rate.surge_m_s = s.yaw_rate_rad_s * s.sway_m_s;
-  rate.sway_m_s = (d.Y_v_N_s_per_m * s.sway_m_s + d.Y_r_minus_mu_N_s * s.yaw_rate_rad_s +
-                   d.Y_delta_N_per_rad * rudder_rad + wall.sway_force_N) /
-                  d.m_minus_Yvdot_kg;
-  rate.yaw_rate_rad_s = (d.N_v_N_s * s.sway_m_s + d.N_r_N_m_s * s.yaw_rate_rad_s +
-                         d.N_delta_N_m_per_rad * rudder_rad + wall.yaw_moment_N_m) /
-                        d.Iz_minus_Nrdot_kg_m2;
-  return rate;
-}
-
 }  // namespace
 
 const char* to_string(StopReason reason) {
@@ -111,7 +95,7 @@ const char* to_string(StopReason reason) {
 ReferenceModel::ReferenceModel(const ReferenceModelSettings& settings, double speed_m_s)
     : settings_(validated(settings, speed_m_s)),
       speed_m_s_(speed_m_s),
-      derivatives_(dimensionalise(settings.ship.derivatives, settings.density_kg_m3, settings.ship.length_m,
+      manoeuvring_(dimensionalise(settings.ship.derivatives, settings.density_kg_m3, settings.ship.length_m,
                                   speed_m_s)),
       wall_(wall_settings(settings)),
       limit_line_m_((0.5 * settings.width_over_beam - 1.0) * settings.ship.beam_m) {}
@@ -123,14 +107,30 @@ WallForce ReferenceModel::wall_force(const ReferenceState& state) const noexcept
 
 double ReferenceModel::counter_rudder_rad(const ReferenceState& state, const WallForce& wall) const noexcept {
   // Matsumura 1977 eq. 16: the rudder that cancels the yaw moment, so r' = 0.
-  const DimensionalDerivatives& d = derivatives_;
+  const DimensionalDerivatives& d = derivatives();
   return -(d.N_v_N_s * state.sway_m_s + d.N_r_N_m_s * state.yaw_rate_rad_s + wall.yaw_moment_N_m) /
          d.N_delta_N_m_per_rad;
 }
 
+ReferenceState ReferenceModel::accelerations(const ReferenceState& s, double rudder_rad,
+                                             const WallForce& wall) const noexcept {
+  // Matsumura 1977 eqs. 7-10, surge held (u' = r v): the engine's manoeuvring model.
+  PlanarLoad external;
+  external.sway_force_N = wall.sway_force_N;
+  external.yaw_moment_N_m = wall.yaw_moment_N_m;
+  const ManoeuvringResult a = manoeuvring_.evaluate(PlanarMotion{s.surge_m_s, s.sway_m_s, s.yaw_rate_rad_s},
+                                                    rudder_rad, external, -1.0);
+  ReferenceState rate;
+  rate.t_s = 1.0;
+  rate.surge_m_s = a.u_dot_m_s2;
+  rate.sway_m_s = a.v_dot_m_s2;
+  rate.yaw_rate_rad_s = a.r_dot_rad_s2;
+  return rate;
+}
+
 ReferenceState ReferenceModel::rates(const ReferenceState& s, double rudder_rad,
                                      const WallForce& wall) const noexcept {
-  ReferenceState rate = accelerations(derivatives_, s, rudder_rad, wall);
+  ReferenceState rate = accelerations(s, rudder_rad, wall);
   // Earth-frame kinematics (eqs. 13-15).
   const double cos_psi = std::cos(s.heading_rad);
   const double sin_psi = std::sin(s.heading_rad);
@@ -172,7 +172,7 @@ ReferenceState reference_step(const ReferenceModel& model, const ReferenceState&
       return add_scaled(s, model.rates(s, rudder_rad, wall), dt_s);
     case IntegrationScheme::kPaperEuler: {
       // Velocities first, then positions and heading from the new velocities at the old heading.
-      const ReferenceState rate = accelerations(model.derivatives(), s, rudder_rad, wall);
+      const ReferenceState rate = model.accelerations(s, rudder_rad, wall);
       ReferenceState out = s;
       out.t_s = s.t_s + dt_s;
       out.surge_m_s = s.surge_m_s + dt_s * rate.surge_m_s;

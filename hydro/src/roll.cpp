@@ -28,10 +28,12 @@ RollModel::RollModel(const RollParameters& parameters) : parameters_(parameters)
           parameters.damping_ratio);
   require(parameters.quadratic_damping_N_m_s2 >= 0 && std::isfinite(parameters.quadratic_damping_N_m_s2),
           "quadratic_damping_N_m_s2", ">= 0", parameters.quadratic_damping_N_m_s2);
+  require(parameters.gravity_m_s2 > 0 && std::isfinite(parameters.gravity_m_s2), "gravity_m_s2", "> 0",
+          parameters.gravity_m_s2);
 
   // I = M kappa^2 with kappa including the added inertia; omega_n = sqrt(M g GM / I).
   inertia_kg_m2_ = parameters.mass_kg * parameters.kappa_m * parameters.kappa_m;
-  restoring_per_rad_N_m_ = parameters.mass_kg * kGravity_m_s2 * parameters.gm_m;
+  restoring_per_rad_N_m_ = parameters.mass_kg * parameters.gravity_m_s2 * parameters.gm_m;
   natural_frequency_rad_s_ = std::sqrt(restoring_per_rad_N_m_ / inertia_kg_m2_);
   // Critical damping is 2 I omega_n.
   linear_damping_N_m_s_ = 2.0 * parameters.damping_ratio * inertia_kg_m2_ * natural_frequency_rad_s_;
@@ -57,21 +59,21 @@ double RollModel::roll_acceleration_rad_s2(double roll_rad, double roll_rate_rad
   return (moment_N_m(roll_rad, roll_rate_rad_s) + external_moment_N_m) / inertia_kg_m2_;
 }
 
-double roll_period_s(double kappa_m, double gm_m) {
-  if (!(kappa_m > 0) || !(gm_m > 0)) {
+double roll_period_s(double kappa_m, double gm_m, double gravity_m_s2) {
+  if (!(kappa_m > 0) || !(gm_m > 0) || !(gravity_m_s2 > 0)) {
     throw std::invalid_argument("roll_period_s: kappa_m and gm_m must be > 0, got kappa_m=" +
                                 std::to_string(kappa_m) + " gm_m=" + std::to_string(gm_m));
   }
   // Nasu 1991, eq. 2-2.
-  return 2.0 * kPi * kappa_m / std::sqrt(kGravity_m_s2 * gm_m);
+  return 2.0 * kPi * kappa_m / std::sqrt(gravity_m_s2 * gm_m);
 }
 
-double kappa_from_roll_period_m(double period_s, double gm_m) {
-  if (!(period_s > 0) || !(gm_m > 0)) {
+double kappa_from_roll_period_m(double period_s, double gm_m, double gravity_m_s2) {
+  if (!(period_s > 0) || !(gm_m > 0) || !(gravity_m_s2 > 0)) {
     throw std::invalid_argument("kappa_from_roll_period_m: roll_period_s and gm_m must be > 0, got " +
                                 std::to_string(period_s) + " and " + std::to_string(gm_m));
   }
-  return period_s * std::sqrt(kGravity_m_s2 * gm_m) / (2.0 * kPi);
+  return period_s * std::sqrt(gravity_m_s2 * gm_m) / (2.0 * kPi);
 }
 
 }  // namespace hydro

@@ -38,6 +38,8 @@ void validate(const SquatInputs& in, const char* function) {
   }
   if (!(in.speed_m_s >= 0) || !std::isfinite(in.speed_m_s))
     fail("speed_m_s must be >= 0, got " + fmt(in.speed_m_s));
+  if (!(in.gravity_m_s2 > 0) || !std::isfinite(in.gravity_m_s2))
+    fail("gravity_m_s2 must be > 0, got " + fmt(in.gravity_m_s2));
   if (!(in.channel_area_m2 >= 0) || !std::isfinite(in.channel_area_m2)) {
     fail("channel_area_m2 must be >= 0 (0 = open water), got " + fmt(in.channel_area_m2));
   }
@@ -59,7 +61,7 @@ void check_range(SquatResult& result, const char* name, double value, double lo,
 // Common fields: Fnh and the blockage factor.
 SquatResult start_result(const SquatInputs& in) {
   SquatResult result;
-  result.depth_froude_number = in.speed_m_s / std::sqrt(kGravity_m_s2 * in.water_depth_m);
+  result.depth_froude_number = in.speed_m_s / std::sqrt(in.gravity_m_s2 * in.water_depth_m);
   result.blockage_factor = in.channel_area_m2 > 0 ? in.breadth_m * in.draft_m / in.channel_area_m2 : 0.0;
   return result;
 }

@@ -157,8 +157,10 @@ WallEffect::WallEffect(const WallEffectSettings& settings) : settings_(settings)
   require_positive(settings.width_over_beam, "width_over_beam");
   require_positive(settings.depth_over_draft, "depth_over_draft");
   require_positive(settings.density_kg_m3, "density_kg_m3");
-  width_factor_ = hydro::width_factor(settings.width_over_beam, &setup_flags_.width_outside_table);
-  depth_factor_ = hydro::depth_factor(settings.depth_over_draft, &setup_flags_.depth_outside_table);
+  if (settings.width_correction)
+    width_factor_ = hydro::width_factor(settings.width_over_beam, &setup_flags_.width_outside_table);
+  if (settings.depth_correction)
+    depth_factor_ = hydro::depth_factor(settings.depth_over_draft, &setup_flags_.depth_outside_table);
   factor_ = width_factor_ * depth_factor_;
 }
 
@@ -173,12 +175,17 @@ WallCoefficients WallEffect::coefficients(double y_over_B, double heading_rel_ra
 }
 
 WallForce WallEffect::evaluate(double offset_m, double heading_rel_rad, double speed_m_s) const noexcept {
+  return evaluate_at_pressure(offset_m, heading_rel_rad,
+                              0.5 * settings_.density_kg_m3 * speed_m_s * speed_m_s);
+}
+
+WallForce WallEffect::evaluate_at_pressure(double offset_m, double heading_rel_rad,
+                                           double pressure_Pa) const noexcept {
   WallForce force;
   force.coefficients = coefficients(offset_m / settings_.beam_m, heading_rel_rad);
-  const double q = 0.5 * settings_.density_kg_m3 * speed_m_s * speed_m_s;  // dynamic pressure, Pa
-  const double area = settings_.length_m * settings_.draft_m;              // L d, m^2
-  force.sway_force_N = force.coefficients.C_L * q * area;
-  force.yaw_moment_N_m = force.coefficients.C_N * q * area * settings_.length_m;
+  const double L = settings_.length_m, d = settings_.draft_m;
+  force.sway_force_N = force.coefficients.C_L * pressure_Pa * L * d;
+  force.yaw_moment_N_m = force.coefficients.C_N * pressure_Pa * L * L * d;
   return force;
 }
 

@@ -86,6 +86,33 @@ TEST(Roll, FreeDecayPeriodIsTwoPiKappaOverRootGGM) {
   EXPECT_NEAR(peaks.back(), hydro::deg_to_rad(5.0), 0.01 * hydro::deg_to_rad(5.0));
 }
 
+// One value of g per run, the scene's (environment.gravity_m_s2): scenes/roll_decay.yaml's ship (kappa
+// 17.5 m, GM 5 m, zeta 0.05) under g = 9.0 rolls with the damped period 2 pi kappa / sqrt(g GM) / sqrt(1 -
+// zeta^2) = 16.41 s within 1 % (with the roll restoring at 9.81 it rolled at 15.72 s).
+TEST(Roll, PeriodFollowsTheScenesGravity) {
+  engine::ScenarioConfig config = engine_test::open_water_scenario();
+  config.environment.gravity_m_s2 = 9.0;
+  config.ship.GM_m = 5.0;
+  config.ship.roll.gyradius_source = engine::RollGyradiusSource::kGiven;
+  config.ship.roll.gyradius_m = 17.5;
+  config.ship.roll.damping_ratio = 0.05;
+  config.ship.vertical.squat = engine::SquatFormula::kNone;
+  config.initial.roll_rad = hydro::deg_to_rad(5.0);
+  config.run.duration_s = 120;
+  config.recorder.output_interval_s = 0.05;
+  engine::Simulation simulation(config);
+  const engine::RunResult& result = simulation.run();
+  const auto crossings =
+      engine_test::upward_zero_crossings(result.samples, [](const engine::Sample& s) { return s.roll_rad; });
+  ASSERT_GE(crossings.size(), 4u);
+  const double measured_s =
+      (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double expected_s = 2 * hydro::kPi * 17.5 / std::sqrt(9.0 * 5.0) / std::sqrt(1 - 0.05 * 0.05);
+  std::printf("roll period at g = 9.0: %.3f s (expected %.3f s)\n", measured_s, expected_s);
+  EXPECT_NEAR(expected_s, 16.41, 0.005);
+  EXPECT_NEAR(measured_s, expected_s, 0.01 * expected_s);
+}
+
 // Damped (zeta = 0.05): the logarithmic decrement ln(phi_n / phi_n+1) = 2 pi zeta / sqrt(1 - zeta^2) within 5
 // %.
 TEST(Roll, LogDecrementMatchesTheDampingRatio) {

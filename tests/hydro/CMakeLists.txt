@@ -2,6 +2,7 @@
 add_executable(test_hydro
   test_csv.cpp
   test_derivatives.cpp
+  test_force_model.cpp
   test_kappa.cpp
   test_nasu_hull.cpp
   test_nomoto.cpp

@@ -16,6 +16,7 @@
 #include "engine/hull_shape.hpp"
 #include "engine/rudder.hpp"
 #include "hydro/derivatives.hpp"
+#include "hydro/force_model.hpp"
 #include "hydro/nasu_hull.hpp"
 #include "hydro/surge.hpp"
 #include "hydro/units.hpp"
@@ -52,14 +53,9 @@ enum class NomotoSource {
   kFromMotoraKn,     // k_n from Motora eq. 11 (rudder area, lever, kappa_z), T = nomoto_T_s, K = k_n T
 };
 
-// How the surge velocity evolves (the sway-yaw model itself has no surge equation).
-enum class SurgeModel {
-  kMatsumuraXZero,  // X = 0: u' = r v (Matsumura 1977 eq. 10); the reference integrator's choice
-  kHoldSpeed,       // an ideal propulsion controller holds u at the initial speed (u' = 0)
-  kPropulsion,      // resistance and propeller thrust (hydro/surge.hpp), self-propelled at the initial
-                    // speed until a full-astern order; the sway-yaw forces then scale with u (see
-                    // ShipModel::surge())
-};
+// How the surge velocity evolves (the sway-yaw model itself has no surge equation): hydro::SurgeMode
+// (kMatsumuraXZero, kHoldSpeed, kPropulsion; hydro/manoeuvring.hpp).
+using SurgeModel = hydro::SurgeMode;
 
 // Roll radius of gyration: given or estimated (hydro/kappa.hpp). kappa includes the added roll inertia.
 enum class RollGyradiusSource {
@@ -68,18 +64,13 @@ enum class RollGyradiusSource {
   kNasuPassenger,  // Nasu (4-2): (kappa/B)^2 = 0.141 + 0.0164 B/d - 0.0004 L
 };
 
-// Squat formula (hydro/squat.hpp) applied as a heave and trim offset of the floating equilibrium.
-enum class SquatFormula {
-  kNone,
-  kIcorels,  // ICORELS / Huuska, midship sinkage and trim (default)
-  kBarrass,  // Barrass, bodily sinkage, no trim
-};
+// Squat formula applied as a heave and trim offset of the floating equilibrium: hydro::SquatFormula
+// (kNone, kIcorels, kBarrass; hydro/force_model.hpp).
+using SquatFormula = hydro::SquatFormula;
 
-// Which part of the wall table drives the bank effect (hydro::WallForceMode).
-enum class WallForceTable {
-  kBeta0Row,       // C(y, 0): the paper's trajectory runs (default)
-  kWallIncrement,  // C(y, beta) - C(0, beta)
-};
+// Which part of the wall table drives the bank effect: hydro::WallForceMode (kBeta0Row, the paper's
+// trajectory runs; kWallIncrement, C(y, beta) - C(0, beta)).
+using WallForceTable = hydro::WallForceMode;
 
 // The manoeuvring model and its data.
 struct HydroModelConfig {

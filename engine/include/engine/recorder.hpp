@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hydro/force_model.hpp"
 #include "hydro/wall_effect.hpp"
 
 namespace engine {
@@ -31,12 +32,8 @@ struct ShipState {
   double rudder_rad = 0;
 };
 
-// A force and a moment about G, body frame (N, N m).
-struct Wrench {
-  double fx_N = 0, fy_N = 0, fz_N = 0;
-  double mx_N_m = 0, my_N_m = 0,
-         mz_N_m = 0;  // roll (+ starboard down), pitch (+ bow up), yaw (+ to starboard)
-};
+// A force and a moment about G, body frame (N, N m): the force model's (hydro/force_model.hpp).
+using Wrench = hydro::Wrench;
 
 // One recorded instant.
 struct Sample {
@@ -56,8 +53,10 @@ struct Sample {
   double rudder_rad = 0;          // actual rudder angle (rad)
   double rudder_command_rad = 0;  // the controller's command (rad)
   // Forces by origin, body frame (see the file comment).
-  Wrench hull;            // hull hydrodynamic force (sway-yaw model minus the rudder part), at half draft
+  Wrench hull;            // hull hydrodynamic force (the manoeuvring model's minus the rudder's and the
+                          // propeller's), at half draft
   Wrench rudder;          // rudder side force at the rudder's centre
+  Wrench propeller;       // propeller thrust (surge; 0 unless ship.hydro.surge: propulsion)
   Wrench wall;            // bank (side-wall) effect, at half draft
   Wrench hydrostatic;     // heave and pitch restoring + damping about the static floating position
   Wrench roll_restoring;  // -M g GM sin(phi) plus roll damping

@@ -4,12 +4,14 @@
 // lateral forces act, and the hull points used for clearances. Built once from a ShipConfig; the Simulation
 // keeps the mutable state. All values SI; body frame x forward, y starboard, z down, origin at G.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "engine/config.hpp"
 #include "hydro/derivatives.hpp"
+#include "hydro/force_model.hpp"
 #include "hydro/roll.hpp"
 #include "hydro/surge.hpp"
 
@@ -23,6 +25,9 @@ class ShipModel {
   ShipModel(const ShipConfig& ship, const EnvironmentConfig& environment, double speed_m_s);
 
   const ShipConfig& config() const { return config_; }
+  // The force model of this ship (hydro/force_model.hpp), built from the accessors below: the engine
+  // evaluates it every substep and converts its accelerations into Bullet forces.
+  const hydro::ShipForceModel& force_model() const { return *force_model_; }
   const EnvironmentConfig& environment() const { return environment_; }
   double speed_m_s() const { return speed_m_s_; }
 
@@ -111,6 +116,7 @@ class ShipModel {
   double waterline_exponent_ = 0;
   std::vector<Eigen::Vector3d> hull_points_B_m_;
   std::vector<Eigen::Vector3d> clearance_points_B_m_;
+  std::shared_ptr<const hydro::ShipForceModel> force_model_;  // immutable: copies share it
 };
 
 }  // namespace engine

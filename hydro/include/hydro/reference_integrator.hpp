@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hydro/derivatives.hpp"
+#include "hydro/manoeuvring.hpp"
 #include "hydro/units.hpp"
 #include "hydro/wall_effect.hpp"
 
@@ -129,7 +130,10 @@ class ReferenceModel {
   ReferenceModel(const ReferenceModelSettings& settings, double speed_m_s);
 
   const ReferenceModelSettings& settings() const { return settings_; }
-  const DimensionalDerivatives& derivatives() const { return derivatives_; }
+  const DimensionalDerivatives& derivatives() const { return manoeuvring_.derivatives(); }
+  // The manoeuvring model the rates come from: the engine's LinearDerivativeModel (hydro/manoeuvring.hpp)
+  // with u' = r v.
+  const LinearDerivativeModel& manoeuvring() const { return manoeuvring_; }
   const WallEffect& wall() const { return wall_; }
   double speed_m_s() const { return speed_m_s_; }
   // The limit line b/2 - B from the axis, m.
@@ -141,11 +145,14 @@ class ReferenceModel {
   double counter_rudder_rad(const ReferenceState& state, const WallForce& wall) const noexcept;
   // Time derivative of the state for rudder delta (rad) and wall force. Allocates nothing.
   ReferenceState rates(const ReferenceState& state, double rudder_rad, const WallForce& wall) const noexcept;
+  // The body-frame accelerations u', v', r' alone (position rates zero, t rate 1).
+  ReferenceState accelerations(const ReferenceState& state, double rudder_rad,
+                               const WallForce& wall) const noexcept;
 
  private:
   ReferenceModelSettings settings_;
   double speed_m_s_;
-  DimensionalDerivatives derivatives_;
+  LinearDerivativeModel manoeuvring_;
   WallEffect wall_;
   double limit_line_m_;
 };

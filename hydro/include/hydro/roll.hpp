@@ -6,6 +6,8 @@
 // Sign convention (MODELS.md section 1): roll angle phi > 0 starboard down, roll rate p = dphi/dt,
 // roll moment K > 0 rolls starboard down (body frame, about +x).
 
+#include "hydro/units.hpp"
+
 namespace hydro {
 
 // Parameters of the roll model. kappa_m includes the added roll inertia of the water (as measured in a
@@ -16,6 +18,7 @@ struct RollParameters {
   double kappa_m = 0;                   // roll radius of gyration incl. added inertia (m), > 0
   double damping_ratio = 0.05;          // linear damping as a fraction of critical, zeta (-), >= 0
   double quadratic_damping_N_m_s2 = 0;  // quadratic coefficient b2 in K = -b2 |p| p (N m s^2 / rad^2), >= 0
+  double gravity_m_s2 = kGravity_m_s2;  // g (m/s^2), > 0: the scene's, so one run uses one value of g
 };
 
 // A validated, precomputed roll model: a small value type the engine evaluates every substep without
@@ -37,6 +40,8 @@ class RollModel {
 
   // Restoring moment -M g GM sin(phi) (body frame about x, N m).
   double restoring_moment_N_m(double roll_rad) const;
+  // The same from sin(phi) directly (the engine has the sine from the attitude matrix).
+  double restoring_moment_from_sin_N_m(double sin_roll) const { return -restoring_per_rad_N_m_ * sin_roll; }
   // Damping moment -b1 p - b2 |p| p (body frame about x, N m).
   double damping_moment_N_m(double roll_rate_rad_s) const;
   // Restoring + damping moment (body frame about x, N m).
@@ -55,8 +60,8 @@ class RollModel {
 };
 
 // T_R = 2 pi kappa / sqrt(g GM) (s) for kappa_m > 0, gm_m > 0; throws std::invalid_argument otherwise.
-double roll_period_s(double kappa_m, double gm_m);
+double roll_period_s(double kappa_m, double gm_m, double gravity_m_s2 = kGravity_m_s2);
 // The inverse: kappa = T_R sqrt(g GM) / (2 pi) (m), as a rolling test gives it.
-double kappa_from_roll_period_m(double roll_period_s, double gm_m);
+double kappa_from_roll_period_m(double roll_period_s, double gm_m, double gravity_m_s2 = kGravity_m_s2);
 
 }  // namespace hydro

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "hydro/units.hpp"
+
 namespace hydro {
 
 struct SquatInputs {
@@ -18,6 +20,7 @@ struct SquatInputs {
   // Canal cross-section area A_c (m^2) for the blockage factor S = A_s/A_c with A_s = B T (Barrass: S = b
   // T/(B h) for a rectangular canal). 0 = open water / unknown: Barrass then uses his open-water form.
   double channel_area_m2 = 0;
+  double gravity_m_s2 = kGravity_m_s2;  // g (m/s^2) of the depth Froude number, > 0: the scene's
 };
 
 struct SquatResult {

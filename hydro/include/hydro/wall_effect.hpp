@@ -100,6 +100,8 @@ struct WallEffectSettings {
   double depth_over_draft = kWallTableDepthOverDraft;  // canal depth h / d
   double density_kg_m3 = kSeaWaterDensity_kg_m3;
   WallForceMode mode = WallForceMode::kBeta0Row;
+  bool width_correction = true;  // false: no width factor (1)
+  bool depth_correction = true;  // false: no depth factor (1)
 };
 
 // Wall force for one state.
@@ -123,6 +125,8 @@ class WallEffect {
   // Forces for offset y (m, from the canal axis, starboard +), heading relative to the axis (rad) and speed U
   // (m/s): Y_w = C_L 0.5 rho L d U^2, N_w = C_N 0.5 rho L^2 d U^2.
   WallForce evaluate(double offset_m, double heading_rel_rad, double speed_m_s) const noexcept;
+  // The same at a given dynamic pressure q (Pa): Y_w = C_L q L d, N_w = C_N q L^2 d.
+  WallForce evaluate_at_pressure(double offset_m, double heading_rel_rad, double pressure_Pa) const noexcept;
 
   const WallEffectSettings& settings() const { return settings_; }
   double width_factor() const { return width_factor_; }  // a_n / a_4.8

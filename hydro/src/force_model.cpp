@@ -1,0 +1,149 @@
+#include "hydro/force_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace hydro {
+
+// ---- Bank ----
+
+MatsumuraBankModel::MatsumuraBankModel(const WallEffectSettings& settings) : settings_(settings) {
+  // Validates the ship's part once (the waterway's ratios are checked on each rebuild).
+  WallEffect check(settings_);
+}
+
+BankForce MatsumuraBankModel::evaluate(const Waterway& waterway, double pressure_Pa,
+                                       BankMemory& memory) const {
+  // The width and depth factors change only with the section: rebuild the wall effect when it changes.
+  if (!memory.wall || waterway.width_m != memory.width_m || waterway.depth_m != memory.depth_m) {
+    WallEffectSettings local = settings_;
+    local.width_over_beam = waterway.width_m / settings_.beam_m;
+    local.depth_over_draft = waterway.depth_m / settings_.draft_m;
+    memory.wall.emplace(local);
+    memory.width_m = waterway.width_m;
+    memory.depth_m = waterway.depth_m;
+  }
+  const WallForce wall = memory.wall->evaluate_at_pressure(waterway.offset_from_centre_m,
+                                                           waterway.heading_rel_axis_rad, pressure_Pa);
+  BankForce out;
+  out.sway_force_N = wall.sway_force_N;
+  out.yaw_moment_N_m = wall.yaw_moment_N_m;
+  out.flags = wall.coefficients.flags;
+  return out;
+}
+
+// ---- The composition ----
+
+ShipForceModel::ShipForceModel(ShipForceModelParts parts) : parts_(std::move(parts)) {
+  if (!parts_.manoeuvring) throw std::invalid_argument("ShipForceModel: a manoeuvring model is required");
+  if (!(std::isfinite(parts_.mass_kg) && parts_.mass_kg > 0)) {
+    throw std::invalid_argument("ShipForceModel: mass_kg must be a finite value > 0");
+  }
+}
+
+void ShipForceModel::update_squat(double speed_m_s, const Waterway& waterway, SquatMemory& memory) const {
+  const double depth_m = waterway.depth_m;
+  const SquatSettings& settings = parts_.squat;
+  if (settings.formula == SquatFormula::kNone) return;
+  if (!std::isfinite(speed_m_s)) return;  // a diverged state: the caller's guards stop the run
+  if (std::abs(speed_m_s - memory.speed_m_s) < settings.speed_resolution_m_s && depth_m == memory.depth_m) {
+    return;
+  }
+  memory.speed_m_s = speed_m_s;
+  memory.depth_m = depth_m;
+  memory.sinkage_m = memory.trim_rad = memory.max_m = 0;
+  memory.within_validity = true;
+  memory.validity_note.clear();
+  if (depth_m <= settings.ship.draft_m) return;  // no squat formula for water shallower than the draft
+  SquatInputs inputs = settings.ship;
+  inputs.water_depth_m = depth_m;
+  inputs.speed_m_s = speed_m_s;
+  inputs.channel_area_m2 = waterway.cross_section_m2;
+  try {
+    const SquatResult squat =
+        settings.formula == SquatFormula::kIcorels ? squat_icorels(inputs) : squat_barrass(inputs);
+    memory.sinkage_m = squat.midship_m;
+    memory.trim_rad = squat.pitch_rad(settings.ship.length_pp_m);
+    memory.max_m = squat.max_m;
+    memory.within_validity = squat.within_validity;
+    memory.validity_note = squat.validity_note;
+  } catch (const std::domain_error& error) {
+    memory.within_validity = false;
+    memory.validity_note = error.what();
+  }
+}
+
+ForceBreakdown ShipForceModel::evaluate(const ShipMotion& k, const Waterway& waterway, const Orders& orders,
+                                        ForceModelMemory& memory) const {
+  ForceBreakdown out;
+  const ManoeuvringModel& manoeuvring = *parts_.manoeuvring;
+  const double M = parts_.mass_kg;
+  const double U0 = manoeuvring.speed_m_s();
+
+  // Bank effect at the dynamic pressure of the speed the manoeuvring model evaluates its forces at.
+  PlanarLoad external;
+  if (parts_.bank) {
+    const double s = manoeuvring.speed_scale(k.u_m_s);
+    const double pressure_Pa = 0.5 * parts_.density_kg_m3 * U0 * U0 * s * s;
+    const BankForce bank = parts_.bank->evaluate(waterway, pressure_Pa, memory.bank);
+    external.sway_force_N = bank.sway_force_N;
+    external.yaw_moment_N_m = bank.yaw_moment_N_m;
+    out.bank_flags = bank.flags;
+  }
+
+  // Surge, sway and yaw.
+  const ManoeuvringResult planar =
+      manoeuvring.evaluate(PlanarMotion{k.u_m_s, k.v_m_s, k.r_rad_s}, orders.rudder_rad, external,
+                           orders.time_since_astern_order_s);
+  out.u_dot = planar.u_dot_m_s2;
+  out.v_dot = planar.v_dot_m_s2;
+  out.r_dot = planar.r_dot_rad_s2;
+
+  // Lateral forces at their points of action: the total side force M (v' + u r) splits into the rudder's
+  // (at the rudder's centre) and the hull's (incl. the bank's, at hull_force_z_B_m).
+  const double Y_R = planar.rudder_sway_force_N;
+  const double Y_w = external.sway_force_N, N_w = external.yaw_moment_N_m;
+  const double Y_total = M * (out.v_dot + k.u_m_s * k.r_rad_s);
+  const double Y_hull_and_bank = Y_total - Y_R;
+  const double z_H = parts_.points.hull_force_z_B_m;
+  const Eigen::Vector3d& p_GR = parts_.points.p_GR_B_m;
+  out.rudder.fy_N = Y_R;
+  out.rudder.mx_N_m = -p_GR.z() * Y_R;
+  out.rudder.mz_N_m = p_GR.x() * Y_R;
+  out.bank.fy_N = Y_w;
+  out.bank.mx_N_m = -z_H * Y_w;
+  out.bank.mz_N_m = N_w;
+  out.propeller.fx_N = planar.propeller_force_N;
+  out.hull.fx_N = M * (out.u_dot - k.r_rad_s * k.v_m_s) - planar.propeller_force_N;
+  out.hull.fy_N = Y_hull_and_bank - Y_w;
+  out.hull.mx_N_m = -z_H * out.hull.fy_N;
+  out.hull.mz_N_m = manoeuvring.yaw_inertia_kg_m2() * out.r_dot - N_w - out.rudder.mz_N_m;
+
+  // Heave and pitch about the floating equilibrium, shifted by squat.
+  update_squat(std::sqrt(k.u_m_s * k.u_m_s + k.v_m_s * k.v_m_s), waterway, memory.squat);
+  out.squat_sinkage_m = memory.squat.sinkage_m;
+  out.squat_trim_rad = memory.squat.trim_rad;
+  out.squat_max_m = memory.squat.max_m;
+  out.squat_within_validity = memory.squat.within_validity;
+  if (parts_.heave_pitch) {
+    const HeavePitchParameters& h = *parts_.heave_pitch;
+    out.hydrostatic.fz_N = -h.heave_stiffness_N_m * k.heave_m - h.heave_damping_N_s_m * k.w_m_s;
+    out.squat.fz_N = h.heave_stiffness_N_m * out.squat_sinkage_m;
+    out.w_dot = (out.hydrostatic.fz_N + out.squat.fz_N) / h.heave_mass_kg;
+    out.hydrostatic.my_N_m = -h.pitch_stiffness_N_m * k.sin_pitch - h.pitch_damping_N_m_s * k.q_rad_s;
+    out.squat.my_N_m = h.pitch_stiffness_N_m * std::sin(out.squat_trim_rad);
+    out.q_dot = (out.hydrostatic.my_N_m + out.squat.my_N_m) / h.pitch_inertia_kg_m2;
+  }
+
+  // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991).
+  if (parts_.roll) {
+    const RollModel& roll = *parts_.roll;
+    out.roll.mx_N_m = roll.restoring_moment_from_sin_N_m(k.sin_roll) + roll.damping_moment_N_m(k.p_rad_s);
+    const double external_mx = out.hull.mx_N_m + out.bank.mx_N_m + out.rudder.mx_N_m;
+    out.p_dot = (out.roll.mx_N_m + external_mx) / roll.inertia_kg_m2();
+  }
+  return out;
+}
+
+}  // namespace hydro

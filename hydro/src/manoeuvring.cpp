@@ -1,0 +1,84 @@
+#include "hydro/manoeuvring.hpp"
+
+namespace hydro {
+
+ManoeuvringModel::ManoeuvringModel(const DimensionalDerivatives& dimensional, double rudder_force_N_per_rad,
+                                   SurgeMode surge, const SurgeParameters& surge_parameters)
+    : dimensional_(dimensional),
+      U0_m_s_(dimensional.speed_m_s),
+      rudder_force_N_per_rad_(rudder_force_N_per_rad),
+      surge_(surge),
+      surge_parameters_(surge_parameters) {}
+
+ManoeuvringResult ManoeuvringModel::evaluate(const PlanarMotion& motion, double rudder_rad,
+                                             const PlanarLoad& external,
+                                             double time_since_astern_order_s) const noexcept {
+  ManoeuvringResult out;
+  // Prime system: the damping scales with u / U0, the rudder force with (u / U0)^2.
+  const double s = speed_scale(motion.u_m_s);
+  out.rudder_sway_force_N = rudder_force_N_per_rad_ * rudder_rad * (s * s);
+  sway_yaw(motion, rudder_rad, out.rudder_sway_force_N, external, s, out);
+  switch (surge_) {
+    case SurgeMode::kMatsumuraXZero:
+      out.u_dot_m_s2 = motion.r_rad_s * motion.v_m_s;
+      break;
+    case SurgeMode::kHoldSpeed:
+      out.u_dot_m_s2 = (U0_m_s_ - motion.u_m_s) / 2.0;
+      break;
+    case SurgeMode::kPropulsion: {
+      // (m + m_x) u' = (m + m_y) v r - R(u) + X_P(t) (hydro/surge.hpp).
+      const SurgeParameters& sp = surge_parameters_;
+      out.propeller_force_N = propulsive_force_N(sp, time_since_astern_order_s);
+      out.u_dot_m_s2 = (dimensional_.m_minus_Yvdot_kg * motion.v_m_s * motion.r_rad_s -
+                        resistance_N(sp, motion.u_m_s) + out.propeller_force_N) /
+                       sp.surge_mass_kg();
+      break;
+    }
+  }
+  return out;
+}
+
+YawDerivatives ManoeuvringModel::yaw_derivatives(double u_m_s) const noexcept {
+  const double s = speed_scale(u_m_s);
+  YawDerivatives out;
+  out.N_v_N_s = s * dimensional_.N_v_N_s;
+  out.N_r_N_m_s = s * dimensional_.N_r_N_m_s;
+  out.N_delta_N_m = s * s * dimensional_.N_delta_N_m_per_rad;
+  return out;
+}
+
+LinearDerivativeModel::LinearDerivativeModel(const DimensionalDerivatives& dimensional, SurgeMode surge,
+                                             const SurgeParameters& surge_parameters)
+    : ManoeuvringModel(dimensional, dimensional.Y_delta_N_per_rad, surge, surge_parameters) {}
+
+void LinearDerivativeModel::sway_yaw(const PlanarMotion& m, double rudder_rad, double rudder_force_N,
+                                     const PlanarLoad& external, double s,
+                                     ManoeuvringResult& out) const noexcept {
+  // Matsumura 1977 eq. 10: (m - Y_vdot) v' = Y_v v + (Y_r - m u) r + Y_delta delta + Y_w, etc.
+  const DimensionalDerivatives& d = dimensional_;
+  out.v_dot_m_s2 = (s * (d.Y_v_N_s_per_m * m.v_m_s + d.Y_r_minus_mu_N_s * m.r_rad_s) + rudder_force_N +
+                    external.sway_force_N) /
+                   d.m_minus_Yvdot_kg;
+  out.r_dot_rad_s2 = (s * (d.N_v_N_s * m.v_m_s + d.N_r_N_m_s * m.r_rad_s) +
+                      s * s * d.N_delta_N_m_per_rad * rudder_rad + external.yaw_moment_N_m) /
+                     d.Iz_minus_Nrdot_kg_m2;
+}
+
+NomotoModel::NomotoModel(const NomotoParameters& nomoto, const DimensionalDerivatives& equivalent,
+                         SurgeMode surge, const SurgeParameters& surge_parameters)
+    : ManoeuvringModel(equivalent, nomoto.rudder_force_N_per_rad, surge, surge_parameters), nomoto_(nomoto) {}
+
+void NomotoModel::sway_yaw(const PlanarMotion& m, double rudder_rad, double /*rudder_force_N*/,
+                           const PlanarLoad& external, double s, ManoeuvringResult& out) const noexcept {
+  // T r' + r = K delta (+ the external moment over the yaw inertia); sway v = -l_p r (Motora 1958, eqs.
+  // 5-10), relaxing towards it with the sway time, plus the external side force over the sway mass.
+  // At speed u: K u/U0 and T U0/u.
+  const NomotoParameters& n = nomoto_;
+  out.r_dot_rad_s2 = s * (s * n.K_per_s * rudder_rad - m.r_rad_s) / n.T_s +
+                     external.yaw_moment_N_m / dimensional_.Iz_minus_Nrdot_kg_m2;
+  const double v_pivot = -n.pivot_point_m * m.r_rad_s;
+  out.v_dot_m_s2 = -n.pivot_point_m * out.r_dot_rad_s2 + s * (v_pivot - m.v_m_s) / n.sway_time_s +
+                   external.sway_force_N / dimensional_.m_minus_Yvdot_kg;
+}
+
+}  // namespace hydro
