@@ -1,5 +1,5 @@
 // shipsim indices: Nomoto K, T, T1, T2, T3 (prime and dimensional) and course stability from a table of
-// linear sway-yaw derivatives (Matsumura 1977 table 3-1 layout; MODELS.md section 2).
+// linear sway-yaw derivatives (Matsumura 1977 table 3-1 layout; docs/physics.md#nomoto).
 
 #include <cstdio>
 #include <iostream>

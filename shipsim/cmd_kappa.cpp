@@ -1,5 +1,5 @@
-// shipsim kappa: the roll radius of gyration kappa from a ship's particulars (Nasu 1991; MODELS.md section
-// 3), for one ship from options or for a fleet from a CSV table laid out like
+// shipsim kappa: the roll radius of gyration kappa from a ship's particulars (Nasu 1991;
+// docs/physics.md#kappa-estimators), for one ship from options or for a fleet from a CSV table laid out like
 // hydro/data/nasu_car_ferries.csv.
 
 #include <algorithm>

@@ -1,10 +1,11 @@
 # Tests mirror the source folders; each subfolder builds one GoogleTest executable registered with CTest.
-# Test data files live beside the tests; SHIPSIM_TEST_DATA_DIR points at this folder.
+# Test data lives beside the tests; the papers' tables are in hydro/data (SHIPSIM_HYDRO_DATA_DIR).
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(shipsim)
+add_subdirectory(docs)
 # Fuzz replay, the bounded fuzz run and the malformed-input tests (tests/fuzz/Smoke.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/Smoke.cmake)

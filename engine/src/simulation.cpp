@@ -585,7 +585,7 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, b
     out.q_dot = -(std::asin(k.sin_pitch) + k.q * h) / (h * h);
   }
 
-  // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; MODELS.md section 3).
+  // Roll: -M g GM sin(phi), damping, and the moments of the lateral forces (Nasu 1991; docs/physics.md#roll).
   if (sc.roll.enabled) {
     // -M g GM sin(phi) (hydro::RollModel's restoring, from sin(phi) directly) plus its damping.
     const hydro::RollParameters& roll = model.roll().parameters();

@@ -68,7 +68,7 @@ double kappa_over_B_kato_sq(const KatoInputs& in) {
     throw std::invalid_argument(std::string(fn) + ": superstructure_lateral_area_m2 must be >= 0, got " +
                                 std::to_string(in.superstructure_lateral_area_m2));
   }
-  // Reconstructed reading (MODELS.md section 3): H = D + A/L_pp is the depth with the superstructure smeared
+  // Reconstructed reading (docs/physics.md): H = D + A/L_pp is the depth with the superstructure smeared
   // over the length; the bracket mixes a hull-fullness term, a depth/draft term and (H/B)^2.
   const double cb = in.block_coefficient;
   const double cu = in.upper_deck_area_coefficient;

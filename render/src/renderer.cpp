@@ -180,7 +180,7 @@ Rgba marker_colour(EventKind kind) {
 
 // ---- Geometry helpers -----------------------------------
 
-// R_EB from ZYX Euler angles (MODELS.md section 1).
+// R_EB from ZYX Euler angles (docs/conventions.md#body-frame).
 Matrix3d rotation_EB(const Pose& pose) {
   return (Eigen::AngleAxisd(pose.yaw_rad, Vector3d::UnitZ()) *
           Eigen::AngleAxisd(pose.pitch_rad, Vector3d::UnitY()) *

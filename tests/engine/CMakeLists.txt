@@ -12,6 +12,5 @@ add_executable(test_engine
   test_guards.cpp
 )
 target_link_libraries(test_engine PRIVATE engine PkgConfig::BULLET GTest::gtest_main)
-target_compile_definitions(test_engine PRIVATE SHIPSIM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 shipsim_warnings(test_engine)
 gtest_discover_tests(test_engine DISCOVERY_TIMEOUT 60)

@@ -37,7 +37,7 @@ TEST(ShipModel, NomotoIndicesFromDerivativesAndFromMotora) {
   ship.hydro.kind = engine::HydroModelKind::kNomoto;
   ship.hydro.nomoto_source = engine::NomotoSource::kFromDerivatives;
   const engine::ShipModel from_derivatives(ship, {}, U);
-  // MODELS.md section 2: K' = 1.110, T' = 2.037 for Matsumura's derivatives.
+  // docs/physics.md#nomoto: K' = 1.110, T' = 2.037 for Matsumura's derivatives.
   EXPECT_NEAR(from_derivatives.nomoto_K_per_s() * ship.L_m / U, 1.110, 0.002);
   EXPECT_NEAR(from_derivatives.nomoto_T_s() * U / ship.L_m, 2.037, 0.002);
 

@@ -1,4 +1,4 @@
-// The Bullet engine against the reference integrator (the differential oracle of STYLE.md), the long-passage
+// The Bullet engine against the reference integrator (the oracle of docs/development.md), the long-passage
 // accuracy and the determinism contract.
 //
 // Why the tolerances hold: the engine integrates with Bullet's semi-implicit Euler at h = 0.01 s, the

@@ -12,7 +12,6 @@ add_executable(test_hydro
   test_wall_effect.cpp
 )
 target_link_libraries(test_hydro PRIVATE hydro GTest::gtest_main)
-target_compile_definitions(test_hydro PRIVATE SHIPSIM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 target_compile_definitions(test_hydro PRIVATE SHIPSIM_HYDRO_DATA_DIR="${CMAKE_SOURCE_DIR}/hydro/data")
 shipsim_warnings(test_hydro)
 gtest_discover_tests(test_hydro DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,4 @@
-// Roll radius of gyration estimators (Nasu 1991; MODELS.md section 3): the regression (4-1) over the thesis'
+// Kappa estimators (Nasu 1991; docs/physics.md#kappa-estimators): the regression (4-1) over the thesis'
 // 22 car ferries, the closed forms at hand-computed points, Kato's f scaling and limits, Nasu's composition.
 #include "hydro/kappa.hpp"
 

@@ -9,7 +9,7 @@
 namespace hydro {
 namespace {
 
-// Half a unit in the last digit MODELS.md prints (three decimals).
+// Half a unit in the last digit docs/physics.md#nomoto prints (three decimals).
 constexpr double kPrinted3 = 0.0005;
 
 TEST(Nomoto, IndicesOfMatsumurasDerivatives) {

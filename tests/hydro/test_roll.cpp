@@ -92,7 +92,7 @@ TEST(Roll, FiveDegreePeriodMatchesTheExactPendulumPeriod) {
   const double phi0 = deg_to_rad(5.0);
   // Exact period of phi'' + w^2 sin(phi) = 0: T = T0 (2/pi) K(sin(phi0/2)).
   const double exact_s = t0_s * 2.0 / kPi * std::comp_ellint_1(std::sin(0.5 * phi0));
-  EXPECT_NEAR(exact_s / t0_s - 1.0, 4.76e-4, 0.05e-4);  // MODELS.md: about 0.05 % at 5 degrees
+  EXPECT_NEAR(exact_s / t0_s - 1.0, 4.76e-4, 0.05e-4);  // docs/physics.md#roll: about 0.05 % at 5 degrees
   const FreeRoll roll = integrate_free_roll(model, phi0, 20 * t0_s, t0_s / 2000.0);
   EXPECT_NEAR(mean_period_s(roll.up_crossings_s), exact_s, 1e-5 * t0_s);
 }

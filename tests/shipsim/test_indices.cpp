@@ -38,7 +38,7 @@ TEST(ShipsimIndices, JsonForMatsumurasTanker) {
   const Result r = run("'" + kExe + "' indices --derivatives " + kMatsumura + " --L 300 --U-kn 8 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
-  // MODELS.md section 2: K' 1.110, T1 + T2 2.656, T3 0.619, T' 2.037 (half a unit of the 3rd decimal).
+  // docs/physics.md#nomoto: K' 1.110, T1 + T2 2.656, T3 0.619, T' 2.037 (half a unit of the 3rd decimal).
   EXPECT_NEAR(j.at("K_prime").get<double>(), 1.110, 0.0005);
   EXPECT_NEAR(j.at("T_prime").get<double>(), 2.037, 0.0005);
   EXPECT_NEAR(j.at("T1_prime").get<double>() + j.at("T2_prime").get<double>(), 2.656, 0.0005);

@@ -1,5 +1,5 @@
 #pragma once
-// Generated hull meshes on Nasu's parametric form (Nasu 1991 section 3.2, MODELS.md section 3; the form
+// Generated hull meshes on Nasu's parametric form (Nasu 1991 section 3.2, docs/physics.md#nasu-hull; the form
 // itself is hydro::NasuHullForm) and simple superstructure blocks.
 //
 // Every mesh is in the hull frame H (mesh_checks.hpp): origin on the centreline at midships in the design

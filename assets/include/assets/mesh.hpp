@@ -11,7 +11,7 @@
 namespace assets {
 
 // An indexed triangle mesh. Positions are in metres in the frame the owner documents (for hulls: the body
-// frame, MODELS.md section 1: x forward, y starboard, z down, origin at G unless stated). Triangles wind so
+// frame, docs/conventions.md: x forward, y starboard, z down, origin at G unless stated). Triangles wind so
 // that the right-hand rule (b - a) x (c - a) gives the OUTWARD normal. Generated and imported hulls come in
 // the hull frame H (origin at midships on the design waterline; see assets/mesh_checks.hpp), and
 // assets::to_body_frame() moves them to G.

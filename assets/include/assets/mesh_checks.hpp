@@ -4,7 +4,7 @@
 //
 // The hull frame H used by every hull mesh in this library (generated or imported):
 //   origin on the centreline, at midships (half-way along L), in the design waterplane;
-//   x forward, y starboard, z DOWN (MODELS.md section 1), metres.
+//   x forward, y starboard, z DOWN (docs/conventions.md#mesh-axes), metres.
 // So the keel is at z = +d (the design draft), the upper deck at z = d - D, and the still water surface of
 // the design condition is z = 0. The body frame B (origin at G) differs by a translation only:
 //   p_B = p_H - p_HG_H, with p_HG_H = (LCG from midships, 0, d - KG)   (see to_body_frame()).

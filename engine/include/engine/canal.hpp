@@ -2,7 +2,7 @@
 // Canal geometry: cross-section (rectangular or trapezoidal, optional berm), centreline (straight segments
 // and circular arcs), the per-substep geometry query and the canal's triangle meshes.
 //
-// Frame (MODELS.md section 1): earth x along the canal (start -> end), y to starboard, z DOWN; the still
+// Frame (docs/conventions.md): earth x along the canal (start -> end), y to starboard, z DOWN; the still
 // water surface is z = 0 and the bed is z = +depth_m. Headings are measured from earth +x towards +y
 // (positive = turned to starboard), so a heading psi has the unit tangent (cos psi, sin psi) and the
 // starboard normal (-sin psi, cos psi).

@@ -1,6 +1,6 @@
 #pragma once
 // Every settings struct of the engine, with its defaults in the declaration and the unit in each name.
-// SI inside (m, s, kg, N, rad); degrees and knots exist only at the scene/CLI edge (MODELS.md section 1).
+// SI inside (m, s, kg, N, rad); degrees and knots exist only at the scene/CLI edge (docs/conventions.md).
 // Frame: earth x along the canal, y to starboard of the canal axis, z DOWN (water z = 0, bed z = +h);
 // body x forward, y starboard, z down, origin at G. Rudder delta > 0 turns the bow to starboard.
 //
@@ -35,7 +35,7 @@ class ConfigError : public std::invalid_argument {
 
 // Which manoeuvring model drives sway and yaw.
 enum class HydroModelKind {
-  kLinearDerivatives,  // Matsumura's linear sway-yaw model (MODELS.md section 4) with a derivative set
+  kLinearDerivatives,  // Matsumura's sway-yaw model (docs/physics.md#sway-yaw-model) with a derivative set
   kNomoto,             // first-order Nomoto T r' + r = K delta, sway from the pivot point v = -l_p r
 };
 
@@ -118,7 +118,7 @@ struct RudderGeometry {
   double height_above_keel_m = -1;  // centre of pressure above the baseline (m); < 0 = 0.4 d
 };
 
-// Roll (MODELS.md section 3).
+// Roll (docs/physics.md#roll).
 struct RollConfig {
   bool enabled = true;  // false: roll locked at 0 (angular factor)
   RollGyradiusSource gyradius_source = RollGyradiusSource::kImo;

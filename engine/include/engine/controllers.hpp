@@ -1,6 +1,6 @@
 #pragma once
 // Rudder controllers: plain classes (no Bullet) mapping the ship's state to a commanded rudder angle.
-// Sign (MODELS.md section 1): delta > 0 turns the bow to starboard; headings, yaw rate and offsets are + to
+// Sign (docs/conventions.md): delta > 0 turns the bow to starboard; headings, yaw rate and offsets are + to
 // starboard. The command is what goes into the RudderActuator (rudder.hpp), which applies the angle and rate
 // limits.
 

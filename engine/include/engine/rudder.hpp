@@ -1,6 +1,6 @@
 #pragma once
 // The rudder actuator: commanded -> actual rudder angle, limited in angle and in rate.
-// Sign (MODELS.md section 1): delta > 0 turns the bow to starboard.
+// Sign (docs/conventions.md#signs): delta > 0 turns the bow to starboard.
 
 #include <numbers>
 #include <optional>
@@ -11,7 +11,7 @@ namespace engine {
 struct RudderConfig {
   double max_angle_rad = 35.0 * std::numbers::pi / 180.0;  // hard-over angle (rad, 0 < . <= pi/2)
   double max_rate_rad_s =
-      2.3 * std::numbers::pi / 180.0;  // steering-gear rate (rad/s, > 0; MODELS.md section 5)
+      2.3 * std::numbers::pi / 180.0;  // steering-gear rate (rad/s, > 0; docs/physics.md#steering-rules)
   bool ideal = false;  // true: the actual angle follows the command at once (still clamped to max_angle_rad),
                        // as in Matsumura's runs (no rudder lag)
 };

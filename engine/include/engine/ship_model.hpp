@@ -1,5 +1,5 @@
 #pragma once
-// The immutable model of one ship (MuJoCo's mjModel split, STYLE.md): particulars, mass and inertia, the
+// The immutable model of one ship (MuJoCo's split, docs/development.md): particulars, mass and inertia, the
 // manoeuvring model dimensionalised at the run's speed, roll, heave and pitch restoring, the points where the
 // lateral forces act, and the hull points used for clearances. Built once from a ShipConfig; the Simulation
 // keeps the mutable state. All values SI; body frame x forward, y starboard, z down, origin at G.

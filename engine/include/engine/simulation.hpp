@@ -1,5 +1,5 @@
 #pragma once
-// One ship in one canal: a double-precision Bullet dynamics world (frame of MODELS.md section 1: z down,
+// One ship in one canal: a double-precision Bullet dynamics world (frame of docs/conventions.md: z down,
 // gravity +z) with the canal's static banks and bed and the ship's rigid body, stepped at a fixed time step
 // with explicit substeps. The hydro forces are computed in Bullet's internal pre-tick callback, so every
 // substep sees forces from its own state.

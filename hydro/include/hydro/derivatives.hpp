@@ -1,7 +1,7 @@
 #pragma once
-// Linear sway-yaw hydrodynamic derivatives (Matsumura 1977, section 3-1 and table 3-1; MODELS.md section 4).
+// Linear sway-yaw derivatives (Matsumura 1977, section 3-1 and table 3-1; docs/physics.md#sway-yaw-model).
 //
-// Sign convention of EVERY value held in these types: the project's (MODELS.md section 1): body x forward,
+// Sign convention of EVERY value held in these types: the project's (docs/conventions.md): body x forward,
 // y starboard, yaw rate r and moment N positive bow-to-starboard, rudder angle delta > 0 turns the bow to
 // starboard. Tables using the opposite rudder sign (Matsumura's: positive = rudder to port) are converted
 // once, at load time, by flipping the sign of Y_delta and N_delta.

@@ -1,5 +1,5 @@
 #pragma once
-// Estimators of the roll radius of gyration kappa (MODELS.md section 3; Nasu 1991). All return kappa/B
+// Estimators of the roll gyradius kappa (docs/physics.md#kappa-estimators; Nasu 1991). All return kappa/B
 // (or (kappa/B)^2 where the name says _sq). kappa includes the added roll inertia, as a rolling test measures
 // it. Every function throws std::invalid_argument naming the argument when an input is out of range
 // (non-positive dimensions, coefficients outside (0, 1]).
@@ -29,7 +29,7 @@ struct KatoInputs {
   KatoShipType ship_type = KatoShipType::kPassengerCargo;
 };
 // Kato: (kappa/B)^2 = f { C_b C_u + 1.10 C_u (1 - C_b)(H/d - 2.20) + (H/B)^2 }, H = D + A/L_pp.
-// RECONSTRUCTION: the seed's transcription of this formula is garbled; this reading (MODELS.md section 3) is
+// RECONSTRUCTION: the source's transcription of this formula is garbled; this reading (docs/physics.md) is
 // not verified against the rule's text. Throws std::domain_error when the bracket is <= 0 (outside its
 // range).
 double kappa_over_B_kato_sq(const KatoInputs& inputs);

@@ -1,5 +1,5 @@
 #pragma once
-// Nasu's parametric main hull (Nasu 1991, section 3.2; MODELS.md section 3) and his thin-plate superstructure
+// Nasu's parametric hull (Nasu 1991, section 3.2; docs/physics.md#nasu-hull) and thin-plate superstructure
 // (section 3.3).
 //
 // The hull below the upper deck: length L, breadth B, depth D; a flat deck and a flat bottom; every cross

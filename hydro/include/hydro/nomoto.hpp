@@ -1,5 +1,5 @@
 #pragma once
-// Nomoto's first- and second-order steering models and Motora's relations (Motora 1958; MODELS.md section 2).
+// Nomoto's first- and second-order models and Motora's relations (Motora 1958; docs/physics.md#nomoto).
 //
 //   first order:  T r' + r = K delta
 //   second order: T1 T2 r'' + (T1 + T2) r' + r = K delta + K T3 delta'
@@ -12,7 +12,7 @@
 
 namespace hydro {
 
-// The sway-yaw model as a 2x2 state space x' = A x + b delta with x = (v, r) (MODELS.md section 2):
+// The sway-yaw model as a 2x2 state space x' = A x + b delta with x = (v, r) (docs/physics.md#nomoto):
 //   a11 = Y_v/(m-Y_vdot), a12 = (Y_r-mu)/(m-Y_vdot), b1 = Y_delta/(m-Y_vdot),
 //   a21 = N_v/(I_z-N_rdot), a22 = N_r/(I_z-N_rdot), b2 = N_delta/(I_z-N_rdot).
 // SI: a11 1/s, a12 m/s, b1 m/s^2 per rad, a21 1/(m s), a22 1/s, b2 1/s^2 per rad. Prime: all nondimensional.
@@ -37,7 +37,7 @@ struct NomotoIndices {
   bool course_stable() const { return C > 0; }
 };
 
-// Indices from the sway-yaw state space (the careful derivation of MODELS.md section 2, not seed 000 eq. 2):
+// Indices from the sway-yaw state space (the derivation in docs/physics.md, not Motora 1958 eq. 2):
 //   T1 T2 = 1/C, T1 + T2 = -(a11 + a22)/C, K = (a21 b1 - a11 b2)/C, K T3 = b2/C.
 // Precondition: C != 0 (a marginally stable ship has no finite indices; returns infinities then).
 NomotoIndices nomoto_indices(const SwayYawCoefficients& coefficients);

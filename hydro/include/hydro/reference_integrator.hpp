@@ -1,6 +1,6 @@
 #pragma once
 // The plain reference integrator of Matsumura's 3-DOF sway-yaw model with wall forces (Matsumura 1977,
-// section 3-2 and Appendix III; MODELS.md section 4). It is the test oracle of the Bullet engine and the
+// section 3-2 and Appendix III; docs/physics.md). It is the test oracle of the Bullet engine and the
 // speed floor of the benchmarks: a run allocates only before its loop (the trajectory buffer), never per
 // step.
 //

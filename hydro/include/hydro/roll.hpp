@@ -1,9 +1,9 @@
 #pragma once
 // Roll about the body x axis: restoring from GM, inertia from the roll radius of gyration kappa,
-// linear damping from a damping ratio plus an optional quadratic term (MODELS.md section 3; Nasu 1991, eq.
+// linear damping from a damping ratio plus an optional quadratic term (docs/physics.md#roll; Nasu 1991, eq.
 // 2-2).
 //
-// Sign convention (MODELS.md section 1): roll angle phi > 0 starboard down, roll rate p = dphi/dt,
+// Sign convention (docs/conventions.md#signs): roll angle phi > 0 starboard down, roll rate p = dphi/dt,
 // roll moment K > 0 rolls starboard down (body frame, about +x).
 
 namespace hydro {

@@ -1,5 +1,5 @@
 #pragma once
-// Squat in shallow and confined water (MODELS.md section 5: needed for honest grounding checks).
+// Squat in shallow and confined water (docs/physics.md#squat: needed for honest grounding checks).
 // Sinkage is positive DOWNWARD (the body/earth z axis points down), in metres, at the forward perpendicular
 // (bow), midships and the aft perpendicular (stern). The engine applies the midship sinkage as a heave offset
 // and the trim pitch_rad() as a pitch offset (theta > 0 bow up).

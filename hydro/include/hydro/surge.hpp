@@ -1,8 +1,8 @@
 #pragma once
 // Surge with resistance and propeller thrust, and the crash stop (full astern) it makes possible.
 //
-// The source papers hold the surge speed with propulsion (MODELS.md section 4: X = 0), so they give no surge
-// model; this one is ours (MODELS.md section 5), a 1-DOF form of the MMG standard method's surge equation
+// The source papers hold the surge speed (docs/physics.md#sway-yaw-model: X = 0), so they give no surge
+// model; this one is ours (docs/physics.md#surge), a 1-DOF form of the MMG standard method's surge equation
 // (Yasukawa & Yoshimura 2015, "Introduction of MMG standard method for ship maneuvering predictions",
 // J. Mar. Sci. Technol. 20:37-52):
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Physical constants and the unit conversions allowed at the edges (scene files, CLI, reports).
-// Inside the code everything is SI: m, s, kg, N, rad (MODELS.md section 1).
+// Inside the code everything is SI: m, s, kg, N, rad (docs/conventions.md#units).
 
 #include <numbers>
 

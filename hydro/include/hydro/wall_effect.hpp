@@ -1,6 +1,6 @@
 #pragma once
 // Side-wall (bank) forces on a ship in a rectangular canal (Matsumura 1977, table 2-1, eqs. 20, table
-// 4-1/4-2; MODELS.md section 4). The measured tables are embedded (no file is read at run time).
+// 4-1/4-2; docs/physics.md#wall-forces). The measured tables are embedded (no file is read at run time).
 //
 // Table convention (hydro/data/matsumura_wall_forces.csv): offset y/B and side force Y positive toward the
 // near wall, yaw moment N positive turning the bow toward the near wall, beta positive = bow turned toward

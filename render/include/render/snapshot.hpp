@@ -2,7 +2,7 @@
 // The plain data the renderer draws: static geometry (canal, hull), the run's history (track, events) and one
 // frame's state. No Bullet, no engine types: the engine (or a run directory reader) fills these structs.
 //
-// Frames (MODELS.md section 1), used for every field below:
+// Frames (docs/conventions.md), used for every field below:
 //   earth frame E: x along the canal, y to starboard of the canal axis, z DOWN; still water z = 0, bed z =
 //   +h. body frame B: origin at G, x forward, y starboard, z down.
 // Angles: heading/yaw psi positive bow-to-starboard, roll phi starboard-down, pitch theta bow-up (ZYX Euler,

@@ -1,6 +1,6 @@
 #pragma once
 // A scene: the validated document (every default filled in) and the engine configuration built from it.
-// Degrees and knots are converted to SI here, once (MODELS.md section 1).
+// Degrees and knots are converted to SI here, once (docs/conventions.md#units).
 
 #include <filesystem>
 #include <string>
