@@ -5,7 +5,8 @@
 # optionally with a Markdown anchor: docs/physics.md or docs/physics.md#wall-forces. It resolves when the file
 # exists relative to the repository root or to the citing file's folder, and its anchor (if any) is the GitHub
 # anchor of one of the cited file's headings (lower case, punctuation dropped, spaces as '-'; keep cited
-# headings ASCII). In Markdown files a link to an anchor of the same file, ](#anchor), is checked too.
+# headings ASCII). In Markdown files a link to an anchor of the same file, ](#anchor), is checked too, and in
+# docs/ every source path named in a code span must exist.
 # Skipped: build folders (build*/), out/, .git, binary files, URLs.
 #
 # Usage: check_citations.sh SOURCE_DIR. Exit 0 when every citation resolves, 1 otherwise (each failure named as
@@ -77,6 +78,12 @@ while IFS=: read -r file line anchor; do
   has_anchor "$file" "$anchor" || fail "$file:$line: links to #$anchor: no such heading in $file"
 done < <(grep -rIonP '\]\(#\K[A-Za-z0-9_-]+(?=\))' --include='*.md' --exclude-dir=.git --exclude-dir='build*' \
   --exclude-dir=out .)
+
+# Source paths the documents name in code spans (`tests/hydro/test_nomoto.cpp`) exist, relative to the root.
+while IFS=: read -r file line path; do
+  checked=$((checked + 1))
+  [[ -e $path ]] || fail "$file:$line: names $path: no such file"
+done < <(grep -onP '`\K[A-Za-z0-9_.-]+/[A-Za-z0-9_./-]+\.(cpp|hpp|csv|sh|yaml|txt|cmake)(?=`)' docs/*.md)
 
 if ((failures > 0)); then
   echo "docs_citations: $failures of $checked citations do not resolve"
