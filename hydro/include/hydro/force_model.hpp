@@ -1,8 +1,8 @@
 #pragma once
 // The force model of one ship: from her motion, the waterway where she is, her orders (rudder, engine) and
 // the time, the accelerations of all six degrees of freedom and the forces behind them, broken down by
-// component: hull, rudder, propeller, bank, hydrostatics, squat and roll (docs/physics.md, "The force
-// model"). Plain numbers in, plain numbers out: no Bullet, no canal object. The engine converts the
+// component: hull, rudder, propeller, bank, hydrostatics, squat and roll (docs/physics.md#force-model).
+// Plain numbers in, plain numbers out: no Bullet, no canal object. The engine converts the
 // accelerations into Bullet forces at their points of action; the reference integrator integrates the same
 // manoeuvring model.
 //
@@ -86,7 +86,7 @@ class BankModel {
 };
 
 // Matsumura's measured wall forces (table 2-1) with Schoenherr's width and Matsumura's depth factors at the
-// local b/B and h/d (hydro/wall_effect.hpp; docs/physics.md, "Wall forces").
+// local b/B and h/d (hydro/wall_effect.hpp; docs/physics.md#wall-forces).
 class MatsumuraBankModel final : public BankModel {
  public:
   // settings: the ship (L, B, d), density, table mode and which corrections apply; its width_over_beam and

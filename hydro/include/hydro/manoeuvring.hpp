@@ -2,7 +2,7 @@
 // Manoeuvring models: the horizontal-plane (surge, sway, yaw) equations of a ship, evaluated from plain
 // state. One interface, ManoeuvringModel, with the two models of the papers behind it:
 //   - LinearDerivativeModel: Matsumura's linear sway-yaw derivatives (Matsumura 1977, eqs. 7-10;
-//     docs/physics.md, "Linear sway-yaw model"),
+//     docs/physics.md#sway-yaw-model),
 //   - NomotoModel: the first-order K-T model with the pivot-point sway of Motora (1958, eqs. 5-10).
 // Both are linearised at a speed U0 (the derivatives and indices are dimensionalised there). The surge
 // equation is shared (SurgeModel). A new model (e.g. the MMG standard method) is one more implementation.
