@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/benchmark_floor.hpp"
 #include "engine/simulation.hpp"
 #include "hydro/reference_integrator.hpp"
 
@@ -74,7 +75,7 @@ void BM_FullStep(benchmark::State& state) {
 
 void BM_BareBulletStep(benchmark::State& state) {
   engine::Simulation simulation(scenario());
-  for (auto _ : state) simulation.step_bare_bullet();
+  for (auto _ : state) engine::benchmark_floor_step(simulation);
   benchmark::DoNotOptimize(simulation.time_s());
 }
 

@@ -189,8 +189,9 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   // Roll and pitch inertia of the Bullet body.
   body_inertia_kg_m2_.x() = roll_.inertia_kg_m2();
   const double pitch_rigid_kg_m2 = mass_kg_ * std::pow(c.pitch_gyradius_over_L * L, 2);
-  pitch_inertia_kg_m2_ = pitch_rigid_kg_m2 * (1 + c.vertical.pitch_added_inertia_ratio);
-  body_inertia_kg_m2_.y() = pitch_inertia_kg_m2_;
+  hydro::HeavePitchParameters& hp = heave_pitch_;
+  hp.pitch_inertia_kg_m2 = pitch_rigid_kg_m2 * (1 + c.vertical.pitch_added_inertia_ratio);
+  body_inertia_kg_m2_.y() = hp.pitch_inertia_kg_m2;
 
   // Waterline half-breadth (B/2)(1 - |2x/L|^n) with n = Cw/(1 - Cw): its area coefficient is exactly Cw.
   waterline_exponent_ = c.Cw < 0.999 ? c.Cw / (1 - c.Cw) : 999.0;
@@ -198,10 +199,10 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
 
   // Heave: rho g A_w restoring, added mass a33, damping ratio.
   waterplane_area_m2_ = c.Cw * L * B;
-  heave_stiffness_N_m_ = rho * g * waterplane_area_m2_;
-  heave_mass_kg_ = mass_kg_ * (1 + c.vertical.heave_added_mass_ratio);
-  heave_damping_N_s_m_ =
-      2 * c.vertical.heave_damping_ratio * std::sqrt(heave_stiffness_N_m_ * heave_mass_kg_);
+  hp.heave_stiffness_N_m = rho * g * waterplane_area_m2_;
+  hp.heave_mass_kg = mass_kg_ * (1 + c.vertical.heave_added_mass_ratio);
+  hp.heave_damping_N_s_m =
+      2 * c.vertical.heave_damping_ratio * std::sqrt(hp.heave_stiffness_N_m * hp.heave_mass_kg);
 
   // Pitch: GM_L = KB + BM_L - KG; KB by Morrish d (5/6 - Cb/(3 Cw)); I_L of the power-law waterline
   // I_L = 2 int_{-L/2}^{L/2} y(x) x^2 dx = (B L^3 / 4) n / (3 (n + 3)) (B L^3/12 for a rectangle).
@@ -209,9 +210,9 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   const double waterplane_long_inertia_m4 = B * L * L * L / 4.0 * n / (3.0 * (n + 3.0));
   longitudinal_gm_m_ = kb_m + waterplane_long_inertia_m4 / displacement_m3_ - c.KG_m;
   if (!(longitudinal_gm_m_ > 0)) fail("ship.KG_m", c.KG_m, "gives a longitudinal GM <= 0");
-  pitch_stiffness_N_m_ = mass_kg_ * g * longitudinal_gm_m_;
-  pitch_damping_N_m_s_ =
-      2 * c.vertical.pitch_damping_ratio * std::sqrt(pitch_stiffness_N_m_ * pitch_inertia_kg_m2_);
+  hp.pitch_stiffness_N_m = mass_kg_ * g * longitudinal_gm_m_;
+  hp.pitch_damping_N_m_s =
+      2 * c.vertical.pitch_damping_ratio * std::sqrt(hp.pitch_stiffness_N_m * hp.pitch_inertia_kg_m2);
 
   // The force model: the manoeuvring model, the bank model, heave/pitch with squat, roll.
   hydro::ShipForceModelParts parts;
@@ -246,16 +247,7 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   parts.squat.ship.block_coefficient = c.Cb;
   parts.squat.ship.gravity_m_s2 = g;
   parts.squat.speed_resolution_m_s = 0.002 * U;
-  if (c.vertical.enabled) {
-    hydro::HeavePitchParameters heave_pitch;
-    heave_pitch.heave_stiffness_N_m = heave_stiffness_N_m_;
-    heave_pitch.heave_damping_N_s_m = heave_damping_N_s_m_;
-    heave_pitch.heave_mass_kg = heave_mass_kg_;
-    heave_pitch.pitch_stiffness_N_m = pitch_stiffness_N_m_;
-    heave_pitch.pitch_damping_N_m_s = pitch_damping_N_m_s_;
-    heave_pitch.pitch_inertia_kg_m2 = pitch_inertia_kg_m2_;
-    parts.heave_pitch = heave_pitch;
-  }
+  if (c.vertical.enabled) parts.heave_pitch = heave_pitch_;
   if (c.roll.enabled) parts.roll = roll_;
   parts.points.p_GR_B_m = p_GR_B_m_;
   parts.points.hull_force_z_B_m = hull_force_z_B_m_;

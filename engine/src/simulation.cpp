@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/benchmark_floor.hpp"
 #include "engine/canal_bodies.hpp"
 #include "engine/controllers.hpp"
 #include "engine/hull_shape.hpp"
@@ -401,16 +402,12 @@ Simulation::Impl::~Impl() {
 }
 
 ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, bool all_outputs) {
-  ForceModelOutput out;
   // Canal geometry at G, widths at half draft. The canal has one cross-section along its whole length
   // (CanalGeometry::depth_m and half_width_at_depth_m do not depend on the station), so the section values
   // are cached at construction and only the projection onto the axis runs per substep. A canal whose section
   // varies along the axis would call canal.local(...) here instead.
-  out.location = canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
-  out.depth_m = canal_depth_m;
-  const CanalLocation& location = out.location;
-  if (all_outputs) out.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
-
+  const CanalLocation location =
+      canal.locate(Eigen::Vector2d(k.position_m.x(), k.position_m.y()), canal_hint);
   const hydro::ShipForceModel& force_model = model.force_model();
   hydro::Waterway waterway;
   waterway.offset_from_centre_m = location.offset_m;
@@ -423,22 +420,16 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, b
     waterway.heading_rel_axis_rad =
         std::atan2(k.sin_psi * ca - k.cos_psi * sa, k.cos_psi * ca + k.sin_psi * sa);
   }
-  hydro::ShipMotion motion;
-  motion.u_m_s = k.u;
-  motion.v_m_s = k.v;
-  motion.w_m_s = k.w;
-  motion.p_rad_s = k.p;
-  motion.q_rad_s = k.q;
-  motion.r_rad_s = k.r;
-  motion.heave_m = k.position_m.z() - model.static_G_depth_m();
-  motion.sin_roll = k.sin_roll;
-  motion.sin_pitch = k.sin_pitch;
+  const double heave_m = k.position_m.z() - model.static_G_depth_m();
+  const hydro::ShipMotion motion{k.u, k.v, k.w, k.p, k.q, k.r, heave_m, k.sin_roll, k.sin_pitch};
   hydro::Orders orders;
   orders.rudder_rad = delta;
   const double astern_at_s = config.control.full_astern_at_s;
   orders.time_since_astern_order_s = astern_at_s >= 0 ? time_s() - astern_at_s : -1.0;
 
-  out.forces = force_model.evaluate(motion, waterway, orders, force_memory);
+  // The breakdown is built in place (no copy of it per substep).
+  ForceModelOutput out{force_model.evaluate(motion, waterway, orders, force_memory), location,
+                       all_outputs ? wrap(k.heading_rad - location.axis_heading_rad) : 0.0, canal_depth_m};
 
   // The models' range notes, once per run.
   RunSummary& summary = result.summary;
@@ -463,7 +454,8 @@ void Simulation::Impl::pre_tick() {
   const double delta = !config.ship.rudder_actuator.ideal ? delta_before
                        : substep_count == 0               ? delta_after
                                                           : 0.5 * (delta_before + delta_after);
-  hydro::ForceBreakdown out = evaluate(k, delta, false).forces;
+  ForceModelOutput evaluated = evaluate(k, delta, false);
+  hydro::ForceBreakdown& out = evaluated.forces;
   // Locked degrees of freedom: deadbeat back to the static draft / even keel / upright within one substep of
   // Bullet's own update (semi-implicit Euler on its velocities).
   {
@@ -924,8 +916,8 @@ const ShipModel& Simulation::model() const { return impl_->model; }
 const CanalGeometry& Simulation::canal() const { return impl_->canal; }
 const ScenarioConfig& Simulation::config() const { return impl_->config; }
 
-void Simulation::step_bare_bullet() {
-  Impl& impl = *impl_;
+void benchmark_floor_step(Simulation& simulation) {
+  Simulation::Impl& impl = *simulation.impl_;
   if (!impl.bare) {
     impl.bare = true;
     impl.ship->setGravity(btVector3(0, 0, 0));

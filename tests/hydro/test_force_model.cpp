@@ -179,6 +179,19 @@ WallEffectSettings tanker_wall() {
   return wall;
 }
 
+// Heave and pitch restoring of a ship of mass M with heave stiffness k (the pitch values only need to be
+// physical in scale).
+HeavePitchParameters heave_pitch(double heave_stiffness_N_m, double mass_kg) {
+  HeavePitchParameters h;
+  h.heave_stiffness_N_m = heave_stiffness_N_m;
+  h.heave_damping_N_s_m = 1.0e6;
+  h.heave_mass_kg = 2 * mass_kg;
+  h.pitch_stiffness_N_m = 1.0e12;
+  h.pitch_damping_N_m_s = 1.0e9;
+  h.pitch_inertia_kg_m2 = 1.0e13;
+  return h;
+}
+
 ShipForceModel tanker_force_model(bool bank, double gravity_m_s2 = kGravity_m_s2) {
   const SwayYawShip ship = matsumura_tanker();
   ShipForceModelParts parts;
@@ -186,14 +199,8 @@ ShipForceModel tanker_force_model(bool bank, double gravity_m_s2 = kGravity_m_s2
   parts.density_kg_m3 = kRho_kg_m3;
   parts.manoeuvring = std::make_unique<LinearDerivativeModel>(tanker_derivatives());
   if (bank) parts.bank = std::make_unique<MatsumuraBankModel>(tanker_wall());
-  HeavePitchParameters h;
-  h.heave_stiffness_N_m = kRho_kg_m3 * gravity_m_s2 * 0.85 * ship.length_m * ship.beam_m;
-  h.heave_damping_N_s_m = 1.0e6;
-  h.heave_mass_kg = 2 * parts.mass_kg;
-  h.pitch_stiffness_N_m = 1.0e12;
-  h.pitch_damping_N_m_s = 1.0e9;
-  h.pitch_inertia_kg_m2 = 1.0e13;
-  parts.heave_pitch = h;
+  parts.heave_pitch =
+      heave_pitch(kRho_kg_m3 * gravity_m_s2 * 0.85 * ship.length_m * ship.beam_m, parts.mass_kg);
   RollParameters roll;
   roll.mass_kg = parts.mass_kg;
   roll.gm_m = 5.0;
@@ -287,14 +294,7 @@ TEST(ShipForceModel, SquatShiftsTheHeaveEquilibrium) {
   parts.squat.ship.draft_m = 7.1;
   parts.squat.ship.block_coefficient = 0.8738;
   parts.squat.speed_resolution_m_s = 0.01;
-  HeavePitchParameters h;
-  h.heave_stiffness_N_m = 7.0e7;
-  h.heave_damping_N_s_m = 1.0e6;
-  h.heave_mass_kg = 2 * parts.mass_kg;
-  h.pitch_stiffness_N_m = 1.0e12;
-  h.pitch_damping_N_m_s = 1.0e9;
-  h.pitch_inertia_kg_m2 = 1.0e13;
-  parts.heave_pitch = h;
+  parts.heave_pitch = heave_pitch(7.0e7, parts.mass_kg);
   const ShipForceModel model(std::move(parts));
   ForceModelMemory memory;
   Waterway shallow;

@@ -75,14 +75,16 @@ class ShipModel {
   double roll_gyradius_m() const { return roll_gyradius_m_; }
 
   // ---- Heave and pitch about the floating equilibrium ----
-  double waterplane_area_m2() const { return waterplane_area_m2_; }    // Cw L B (m^2)
-  double heave_stiffness_N_m() const { return heave_stiffness_N_m_; }  // rho g A_w (N/m)
-  double heave_mass_kg() const { return heave_mass_kg_; }              // M (1 + a33/M) (kg)
-  double heave_damping_N_s_m() const { return heave_damping_N_s_m_; }  // 2 zeta sqrt(k m) (N s/m)
-  double longitudinal_gm_m() const { return longitudinal_gm_m_; }      // GM_L = KB + I_L/nabla - KG (m)
-  double pitch_stiffness_N_m() const { return pitch_stiffness_N_m_; }  // M g GM_L (N m/rad)
-  double pitch_inertia_kg_m2() const { return pitch_inertia_kg_m2_; }  // I_yy (1 + a55/I_yy) (kg m^2)
-  double pitch_damping_N_m_s() const { return pitch_damping_N_m_s_; }  // 2 zeta sqrt(k I) (N m s/rad)
+  double waterplane_area_m2() const { return waterplane_area_m2_; }  // Cw L B (m^2)
+  // Restoring, damping and mass of heave and pitch (the force model's, also when they are locked).
+  const hydro::HeavePitchParameters& heave_pitch() const { return heave_pitch_; }
+  double heave_stiffness_N_m() const { return heave_pitch_.heave_stiffness_N_m; }  // rho g A_w (N/m)
+  double heave_mass_kg() const { return heave_pitch_.heave_mass_kg; }              // M (1 + a33/M) (kg)
+  double heave_damping_N_s_m() const { return heave_pitch_.heave_damping_N_s_m; }  // 2 zeta sqrt(k m) (N s/m)
+  double longitudinal_gm_m() const { return longitudinal_gm_m_; }  // GM_L = KB + I_L/nabla - KG (m)
+  double pitch_stiffness_N_m() const { return heave_pitch_.pitch_stiffness_N_m; }  // M g GM_L (N m/rad)
+  double pitch_inertia_kg_m2() const { return heave_pitch_.pitch_inertia_kg_m2; }  // I_yy (1 + a55/I_yy)
+  double pitch_damping_N_m_s() const { return heave_pitch_.pitch_damping_N_m_s; }  // 2 zeta sqrt(k I)
   // Depth of G below the water surface at the static draft, even keel: d - KG (m, + down).
   double static_G_depth_m() const { return config_.d_m - config_.KG_m; }
 
@@ -111,8 +113,8 @@ class ShipModel {
   double rudder_force_N_per_rad_ = 0, hull_force_z_B_m_ = 0;
   hydro::RollModel roll_;
   double roll_gyradius_m_ = 0;
-  double waterplane_area_m2_ = 0, heave_stiffness_N_m_ = 0, heave_mass_kg_ = 0, heave_damping_N_s_m_ = 0;
-  double longitudinal_gm_m_ = 0, pitch_stiffness_N_m_ = 0, pitch_inertia_kg_m2_ = 0, pitch_damping_N_m_s_ = 0;
+  double waterplane_area_m2_ = 0, longitudinal_gm_m_ = 0;
+  hydro::HeavePitchParameters heave_pitch_;
   double waterline_exponent_ = 0;
   std::vector<Eigen::Vector3d> hull_points_B_m_;
   std::vector<Eigen::Vector3d> clearance_points_B_m_;

@@ -61,11 +61,9 @@ class Simulation {
   const CanalGeometry& canal() const;
   const ScenarioConfig& config() const;
 
-  // Benchmark floor: advances the same Bullet world one time step (same substeps) with no hydro, canal query,
-  // control or recording; the ship coasts weightless. Leaves the simulation unusable for a physical run.
-  void step_bare_bullet();
-
  private:
+  friend void benchmark_floor_step(Simulation& simulation);  // engine/benchmark_floor.hpp
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
