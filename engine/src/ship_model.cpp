@@ -231,9 +231,7 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   }
   if (c.hydro.wall_effect) {
     hydro::WallEffectSettings wall;
-    wall.length_m = L;
-    wall.beam_m = B;
-    wall.draft_m = d;
+    static_cast<hydro::ShipParticulars&>(wall) = c.particulars();
     wall.density_kg_m3 = rho;
     wall.mode = c.hydro.wall_table;
     wall.width_correction = c.hydro.wall_width_correction;
@@ -241,10 +239,7 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
     parts.bank = std::make_unique<hydro::MatsumuraBankModel>(wall);
   }
   parts.squat.formula = c.vertical.squat;
-  parts.squat.ship.length_pp_m = L;
-  parts.squat.ship.breadth_m = B;
-  parts.squat.ship.draft_m = d;
-  parts.squat.ship.block_coefficient = c.Cb;
+  static_cast<hydro::ShipParticulars&>(parts.squat.ship) = c.particulars();
   parts.squat.ship.gravity_m_s2 = g;
   parts.squat.speed_resolution_m_s = 0.002 * U;
   if (c.vertical.enabled) parts.heave_pitch = heave_pitch_;

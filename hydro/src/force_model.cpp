@@ -64,7 +64,7 @@ void ShipForceModel::update_squat(double speed_m_s, const Waterway& waterway, Sq
     const SquatResult squat =
         settings.formula == SquatFormula::kIcorels ? squat_icorels(inputs) : squat_barrass(inputs);
     memory.sinkage_m = squat.midship_m;
-    memory.trim_rad = squat.pitch_rad(settings.ship.length_pp_m);
+    memory.trim_rad = squat.pitch_rad(settings.ship.length_m);
     memory.max_m = squat.max_m;
     memory.within_validity = squat.within_validity;
     memory.validity_note = squat.validity_note;

@@ -17,9 +17,7 @@ void require_positive(double value, const char* name) {
 
 WallEffectSettings wall_settings(const ReferenceModelSettings& s) {
   WallEffectSettings w;
-  w.length_m = s.ship.length_m;
-  w.beam_m = s.ship.beam_m;
-  w.draft_m = s.ship.draft_m;
+  static_cast<ShipParticulars&>(w) = s.ship;
   w.width_over_beam = s.width_over_beam;
   w.depth_over_draft = s.depth_over_draft;
   w.density_kg_m3 = s.density_kg_m3;

@@ -25,8 +25,8 @@ void validate(const SquatInputs& in, const char* function) {
   auto positive = [&fail](const char* name, double value) {
     if (!(value > 0) || !std::isfinite(value)) fail(std::string(name) + " must be > 0, got " + fmt(value));
   };
-  positive("length_pp_m", in.length_pp_m);
-  positive("breadth_m", in.breadth_m);
+  positive("length_m", in.length_m);
+  positive("beam_m", in.beam_m);
   positive("draft_m", in.draft_m);
   positive("water_depth_m", in.water_depth_m);
   if (!(in.block_coefficient > 0 && in.block_coefficient <= 1)) {
@@ -43,8 +43,8 @@ void validate(const SquatInputs& in, const char* function) {
   if (!(in.channel_area_m2 >= 0) || !std::isfinite(in.channel_area_m2)) {
     fail("channel_area_m2 must be >= 0 (0 = open water), got " + fmt(in.channel_area_m2));
   }
-  if (in.channel_area_m2 > 0 && !(in.channel_area_m2 > in.breadth_m * in.draft_m)) {
-    fail("channel_area_m2 must exceed the ship's midship area B T = " + fmt(in.breadth_m * in.draft_m) +
+  if (in.channel_area_m2 > 0 && !(in.channel_area_m2 > in.beam_m * in.draft_m)) {
+    fail("channel_area_m2 must exceed the ship's midship area B T = " + fmt(in.beam_m * in.draft_m) +
          ", got " + fmt(in.channel_area_m2));
   }
 }
@@ -62,7 +62,7 @@ void check_range(SquatResult& result, const char* name, double value, double lo,
 SquatResult start_result(const SquatInputs& in) {
   SquatResult result;
   result.depth_froude_number = in.speed_m_s / std::sqrt(in.gravity_m_s2 * in.water_depth_m);
-  result.blockage_factor = in.channel_area_m2 > 0 ? in.breadth_m * in.draft_m / in.channel_area_m2 : 0.0;
+  result.blockage_factor = in.channel_area_m2 > 0 ? in.beam_m * in.draft_m / in.channel_area_m2 : 0.0;
   return result;
 }
 
@@ -81,8 +81,8 @@ SquatResult squat_icorels(const SquatInputs& in, double c0) {
   }
   // ICORELS (PIANC 1997, "Approach channels: a guide for design", eq. for bow squat; Huuska 1976):
   // S_b = C0 (nabla / L_pp^2) Fnh^2 / sqrt(1 - Fnh^2).
-  const double volume_m3 = in.block_coefficient * in.length_pp_m * in.breadth_m * in.draft_m;
-  const double shape = volume_m3 / (in.length_pp_m * in.length_pp_m) * fnh * fnh / std::sqrt(1.0 - fnh * fnh);
+  const double volume_m3 = in.block_coefficient * in.length_m * in.beam_m * in.draft_m;
+  const double shape = volume_m3 / (in.length_m * in.length_m) * fnh * fnh / std::sqrt(1.0 - fnh * fnh);
   result.bow_m = c0 * shape;
   // Midship sinkage from Tuck (1966) / Tuck & Taylor (1970) slender-body theory, C_s = 1.46 with the same
   // factor; the stern follows from a rigid hull trimming linearly: stern = 2 midship - bow.
@@ -93,8 +93,8 @@ SquatResult squat_icorels(const SquatInputs& in, double c0) {
   // PIANC's stated range of the data behind the formula.
   check_range(result, "Fnh", fnh, 0.0, 0.7);
   check_range(result, "C_b", in.block_coefficient, 0.6, 0.8);
-  check_range(result, "B/T", in.breadth_m / in.draft_m, 2.19, 3.5);
-  check_range(result, "L_pp/B", in.length_pp_m / in.breadth_m, 5.5, 8.5);
+  check_range(result, "B/T", in.beam_m / in.draft_m, 2.19, 3.5);
+  check_range(result, "L_pp/B", in.length_m / in.beam_m, 5.5, 8.5);
   check_range(result, "h/T", in.water_depth_m / in.draft_m, 1.1, 2.5);
   return result;
 }

@@ -651,9 +651,7 @@ ReferenceSetup reference_setup(const Scene& scene) {
   const auto& c = scene.config;
   ReferenceSetup setup;
   hydro::SwayYawShip ship = hydro::matsumura_tanker();
-  ship.length_m = c.ship.L_m;
-  ship.beam_m = c.ship.B_m;
-  ship.draft_m = c.ship.d_m;
+  static_cast<hydro::ShipParticulars&>(ship) = c.ship.particulars();
   if (c.ship.hydro.derivative_source == engine::DerivativeSource::kGiven)
     ship.derivatives = c.ship.hydro.derivatives;
   setup.model.ship = ship;

@@ -54,8 +54,8 @@ TEST(Events, GroundingWhereTheKeelFirstReachesTheBed) {
   // Independent prediction: ICORELS sinkage and trim, linear heave and pitch step responses from rest.
   const engine::ShipModel& model = simulation.model();
   hydro::SquatInputs inputs;
-  inputs.length_pp_m = config.ship.L_m;
-  inputs.breadth_m = config.ship.B_m;
+  inputs.length_m = config.ship.L_m;
+  inputs.beam_m = config.ship.B_m;
   inputs.draft_m = config.ship.d_m;
   inputs.block_coefficient = config.ship.Cb;
   inputs.water_depth_m = depth_m;

@@ -289,8 +289,8 @@ TEST(ShipForceModel, SquatShiftsTheHeaveEquilibrium) {
   parts.mass_kg = kRho_kg_m3 * 0.8738 * 221.6 * 36.0 * 7.1;
   parts.manoeuvring = std::make_unique<LinearDerivativeModel>(tanker_derivatives());
   parts.squat.formula = SquatFormula::kIcorels;
-  parts.squat.ship.length_pp_m = 221.6;
-  parts.squat.ship.breadth_m = 36.0;
+  parts.squat.ship.length_m = 221.6;
+  parts.squat.ship.beam_m = 36.0;
   parts.squat.ship.draft_m = 7.1;
   parts.squat.ship.block_coefficient = 0.8738;
   parts.squat.speed_resolution_m_s = 0.01;

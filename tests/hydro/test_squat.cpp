@@ -16,8 +16,8 @@ namespace {
 // B 36.0 m, L_pp 221.6 m, C_b 0.8738, T 7.1 m, h 15.2 m at 10 kn.
 SquatInputs reference_case(double speed_kn) {
   SquatInputs in;
-  in.length_pp_m = 221.6;
-  in.breadth_m = 36.0;
+  in.length_m = 221.6;
+  in.beam_m = 36.0;
   in.draft_m = 7.1;
   in.block_coefficient = 0.8738;
   in.water_depth_m = 15.2;
@@ -64,8 +64,8 @@ TEST(SquatIcorels, FlagsHighSpeedAndRejectsSupercritical) {
   EXPECT_THROW(squat_icorels(in), std::domain_error);
   // A ship inside every range is not flagged: C_b 0.7, B/T 3, L/B 7, h/T 1.5, 8 kn.
   SquatInputs ok;
-  ok.length_pp_m = 140;
-  ok.breadth_m = 20;
+  ok.length_m = 140;
+  ok.beam_m = 20;
   ok.draft_m = 20.0 / 3;
   ok.block_coefficient = 0.7;
   ok.water_depth_m = 10;
@@ -77,13 +77,13 @@ TEST(SquatIcorels, FlagsHighSpeedAndRejectsSupercritical) {
 
 SquatInputs canal_case(double speed_kn, double blockage) {
   SquatInputs in;
-  in.length_pp_m = 200;
-  in.breadth_m = 30;
+  in.length_m = 200;
+  in.beam_m = 30;
   in.draft_m = 10;
   in.block_coefficient = 0.8;
   in.water_depth_m = 12;  // h/T 1.2
   in.speed_m_s = knots_to_m_s(speed_kn);
-  in.channel_area_m2 = in.breadth_m * in.draft_m / blockage;
+  in.channel_area_m2 = in.beam_m * in.draft_m / blockage;
   return in;
 }
 

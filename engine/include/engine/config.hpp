@@ -143,6 +143,8 @@ struct ShipConfig {
   double KG_m = 13.0;                 // centre of gravity above the keel (m)
   double yaw_gyradius_over_L = 0.25;  // rigid-body kappa_z / L (-), without added inertia
   double pitch_gyradius_over_L = 0.25;  // rigid-body kappa_y / L (-), without added inertia
+  // The main particulars above as the one struct the hydro models take (hydro/particulars.hpp).
+  hydro::ShipParticulars particulars() const { return {L_m, B_m, d_m, D_m, Cb, Cw, Cm}; }
   HydroModelConfig hydro;
   PropulsionConfig propulsion;
   RudderGeometry rudder;

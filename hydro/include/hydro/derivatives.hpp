@@ -14,6 +14,7 @@
 #include <string>
 
 #include "hydro/csv.hpp"
+#include "hydro/particulars.hpp"
 
 namespace hydro {
 
@@ -51,11 +52,9 @@ struct DimensionalDerivatives {
   double length_m = 0;              // the L they were dimensionalised with, m
 };
 
-// A ship described by its main dimensions and its prime derivatives.
-struct SwayYawShip {
-  double length_m = 0;  // L between perpendiculars, m
-  double beam_m = 0;    // B, m
-  double draft_m = 0;   // d, m
+// A ship described by its main particulars (length_m, beam_m, draft_m are the ones used) and its prime
+// derivatives.
+struct SwayYawShip : ShipParticulars {
   PrimeDerivatives derivatives;
 };
 

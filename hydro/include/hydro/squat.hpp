@@ -6,17 +6,16 @@
 
 #include <string>
 
+#include "hydro/particulars.hpp"
 #include "hydro/units.hpp"
 
 namespace hydro {
 
-struct SquatInputs {
-  double length_pp_m = 0;        // L_pp (m), > 0
-  double breadth_m = 0;          // B (m), > 0
-  double draft_m = 0;            // static draft T (m), > 0
-  double block_coefficient = 0;  // C_b, in (0, 1]
-  double water_depth_m = 0;      // h (m), > T
-  double speed_m_s = 0;          // speed through the water V (m/s), >= 0
+// The ship's particulars: length_m L_pp (m, > 0), beam_m B (m, > 0), draft_m the static draft T (m, > 0),
+// block_coefficient C_b in (0, 1]; and the water and the speed.
+struct SquatInputs : ShipParticulars {
+  double water_depth_m = 0;  // h (m), > T
+  double speed_m_s = 0;      // speed through the water V (m/s), >= 0
   // Canal cross-section area A_c (m^2) for the blockage factor S = A_s/A_c with A_s = B T (Barrass: S = b
   // T/(B h) for a rectangular canal). 0 = open water / unknown: Barrass then uses his open-water form.
   double channel_area_m2 = 0;

@@ -19,6 +19,7 @@
 // continuous at 1.4 B; the result is flagged offset_beyond_table. |beta| > 6 deg is clamped to 6 deg and
 // flagged.
 
+#include "hydro/particulars.hpp"
 #include "hydro/units.hpp"
 
 namespace hydro {
@@ -92,10 +93,8 @@ double depth_alpha(double depth_over_draft);
 double depth_factor(double depth_over_draft, bool* outside_table = nullptr);
 
 // ---- The model a ship carries. ----
-struct WallEffectSettings {
-  double length_m = 0;                                 // L, m
-  double beam_m = 0;                                   // B, m
-  double draft_m = 0;                                  // d, m
+// The ship's particulars (length_m, beam_m, draft_m are the ones used) and the canal.
+struct WallEffectSettings : ShipParticulars {
   double width_over_beam = kWallTableWidthOverBeam;    // canal width b / B
   double depth_over_draft = kWallTableDepthOverDraft;  // canal depth h / d
   double density_kg_m3 = kSeaWaterDensity_kg_m3;
