@@ -2,6 +2,7 @@
 add_library(hydro
   src/csv.cpp
   src/kappa.cpp
+  src/kappa_fleet.cpp
   src/nasu_hull.cpp
   src/roll.cpp
   src/squat.cpp

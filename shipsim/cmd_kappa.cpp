@@ -1,12 +1,11 @@
 // shipsim kappa: the roll radius of gyration kappa from a ship's particulars (Nasu 1991; MODELS.md section
 // 3), for one ship from options or for a fleet from a CSV table laid out like
-// hydro/data/nasu_car_ferries.csv.
+// hydro/data/nasu_car_ferries.csv. The estimates and the fleet's errors are hydro's (hydro/kappa_fleet.hpp);
+// this file parses the options and prints.
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,6 +22,7 @@
 #include "command.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/kappa.hpp"
+#include "hydro/kappa_fleet.hpp"
 #include "hydro/nasu_hull.hpp"
 #include "hydro/roll.hpp"
 
@@ -62,14 +62,12 @@ const char* const kUsage =
     "\n"
     "exit codes: 0 ok, 2 bad arguments or input (the message names the option, file, line or column).\n";
 
-enum class Method { kImo, kKato, kNasuFerry, kNasuPassenger, kHullShell };
-
-Method parse_method(const std::string& text) {
-  if (text == "imo") return Method::kImo;
-  if (text == "kato") return Method::kKato;
-  if (text == "nasu-ferry") return Method::kNasuFerry;
-  if (text == "nasu-passenger") return Method::kNasuPassenger;
-  if (text == "hull-shell") return Method::kHullShell;
+hydro::KappaMethod parse_method(const std::string& text) {
+  if (text == "imo") return hydro::KappaMethod::kImo;
+  if (text == "kato") return hydro::KappaMethod::kKato;
+  if (text == "nasu-ferry") return hydro::KappaMethod::kNasuFerry;
+  if (text == "nasu-passenger") return hydro::KappaMethod::kNasuPassenger;
+  if (text == "hull-shell") return hydro::KappaMethod::kHullShell;
   throw UsageError("option --method expects imo|kato|nasu-ferry|nasu-passenger|hull-shell, got '" + text +
                    "'");
 }
@@ -83,159 +81,34 @@ hydro::KatoShipType parse_ship_type(const std::string& text) {
                    "'");
 }
 
-// The particulars, each with its option name and its CSV column name.
-enum Field { kL, kB, kD, kDraft, kCb, kCw, kCm, kTestDraft, kHullSq, kSuperSq, kCu, kA, kGM, kFieldCount };
-struct FieldName {
+// The particulars' options, each with its input and its CSV column (hydro::kappa_input_column); --GM is
+// the command's own (the roll period), never an estimator's input.
+struct Field {
   const char* option;
+  std::optional<hydro::KappaInput> input;
   const char* column;
 };
-constexpr std::array<FieldName, kFieldCount> kFields = {{{"L", "L_m"},
-                                                         {"B", "B_m"},
-                                                         {"D", "D_m"},
-                                                         {"d", "d_m"},
-                                                         {"Cb", "Cb"},
-                                                         {"Cw", "Cw"},
-                                                         {"Cm", "Cm"},
-                                                         {"test-d", "test_d_m"},
-                                                         {"hull-kappa-over-B-sq", "hull_kappa_over_B_sq"},
-                                                         {"super-kappa-over-B-sq", "super_kappa_over_B_sq"},
-                                                         {"Cu", "Cu"},
-                                                         {"A", "A_m2"},
-                                                         {"GM", "GM_m"}}};
+const std::array<Field, hydro::kKappaInputCount + 1> kFields = {{
+    {"L", hydro::KappaInput::kLength, "L_m"},
+    {"B", hydro::KappaInput::kBreadth, "B_m"},
+    {"D", hydro::KappaInput::kDepth, "D_m"},
+    {"d", hydro::KappaInput::kDraft, "d_m"},
+    {"Cb", hydro::KappaInput::kBlockCoefficient, "Cb"},
+    {"Cw", hydro::KappaInput::kWaterplaneCoefficient, "Cw"},
+    {"Cm", hydro::KappaInput::kMidshipCoefficient, "Cm"},
+    {"test-d", hydro::KappaInput::kTestDraft, "test_d_m"},
+    {"hull-kappa-over-B-sq", hydro::KappaInput::kHullKappaOverBSq, "hull_kappa_over_B_sq"},
+    {"super-kappa-over-B-sq", hydro::KappaInput::kSuperKappaOverBSq, "super_kappa_over_B_sq"},
+    {"Cu", hydro::KappaInput::kUpperDeckAreaCoefficient, "Cu"},
+    {"A", hydro::KappaInput::kSuperstructureAreaM2, "A_m2"},
+    {"GM", std::nullopt, "GM_m"},
+}};
 
-// Where the particulars come from: the command line or one CSV row. missing() throws the right message.
-class Source {
- public:
-  virtual ~Source() = default;
-  virtual std::optional<double> get(Field field) const = 0;
-  // The error to throw when a needed value is absent.
-  virtual std::exception_ptr missing(Field field, const char* method) const = 0;
-  double need(Field field, const char* method) const {
-    if (auto value = get(field)) return *value;
-    std::rethrow_exception(missing(field, method));
-  }
-};
-
-class OptionSource : public Source {
- public:
-  explicit OptionSource(const Args& args) : args_(args) {}
-  std::optional<double> get(Field field) const override { return args_.number(kFields[field].option); }
-  std::exception_ptr missing(Field field, const char* method) const override {
-    return std::make_exception_ptr(UsageError(std::string("option --") + kFields[field].option +
-                                              " is required by --method " + method + " (a number)"));
-  }
-
- private:
-  const Args& args_;
-};
-
-class RowSource : public Source {
- public:
-  RowSource(const hydro::CsvTable& table, std::size_t row) : table_(table), row_(row) {}
-  std::optional<double> get(Field field) const override {
-    const auto column = table_.find_column(kFields[field].column);
-    if (!column) return std::nullopt;
-    return table_.number(row_, *column);
-  }
-  std::exception_ptr missing(Field field, const char* method) const override {
-    return std::make_exception_ptr(hydro::CsvError(table_.source_name() + ": missing column '" +
-                                                   kFields[field].column + "' (needed by --method " + method +
-                                                   ")"));
-  }
-
- private:
-  const hydro::CsvTable& table_;
-  std::size_t row_;
-};
-
-const char* method_name(Method method) {
-  switch (method) {
-    case Method::kImo:
-      return "imo";
-    case Method::kKato:
-      return "kato";
-    case Method::kNasuFerry:
-      return "nasu-ferry";
-    case Method::kNasuPassenger:
-      return "nasu-passenger";
-    case Method::kHullShell:
-      return "hull-shell";
+const char* option_of(hydro::KappaInput input) {
+  for (const auto& field : kFields) {
+    if (field.input == input) return field.option;
   }
   return "?";
-}
-
-struct Estimate {
-  double kappa_over_B_sq = 0;
-  double breadth_m = 0;
-  std::optional<hydro::NasuHullForm> form;  // hull-shell, and nasu-ferry when the hull was computed
-  std::optional<hydro::NasuShellProperties> shell;
-};
-
-// The thin-shell hull from the particulars at the designed draft.
-void fit_shell(const Source& source, const char* method, Estimate& out) {
-  const hydro::NasuHullParticulars p{source.need(kL, method),  source.need(kB, method),
-                                     source.need(kD, method),  source.need(kDraft, method),
-                                     source.need(kCb, method), source.need(kCw, method),
-                                     source.need(kCm, method)};
-  out.form = hydro::NasuHullForm::from_particulars(p);
-  out.shell = hydro::nasu_thin_shell(*out.form);
-}
-
-// Evaluates one ship. hydro's own range checks throw std::invalid_argument / std::domain_error.
-Estimate estimate(Method method, const Source& source, hydro::KatoShipType ship_type) {
-  const char* name = method_name(method);
-  Estimate out;
-  out.breadth_m = source.need(kB, name);
-  // The draft of the loading condition: the test draft when given, else the designed draft.
-  const auto condition_draft = [&] {
-    if (auto test = source.get(kTestDraft)) return *test;
-    return source.need(kDraft, name);
-  };
-  switch (method) {
-    case Method::kImo: {
-      const double k = hydro::kappa_over_B_imo(source.need(kL, name), out.breadth_m, condition_draft());
-      out.kappa_over_B_sq = k * k;
-      break;
-    }
-    case Method::kKato: {
-      hydro::KatoInputs in;
-      in.length_pp_m = source.need(kL, name);
-      in.breadth_m = out.breadth_m;
-      in.depth_m = source.need(kD, name);
-      in.draft_m = condition_draft();
-      in.block_coefficient = source.need(kCb, name);
-      in.upper_deck_area_coefficient = source.need(kCu, name);
-      in.superstructure_lateral_area_m2 = source.get(kA).value_or(0.0);
-      in.ship_type = ship_type;
-      out.kappa_over_B_sq = hydro::kappa_over_B_kato_sq(in);
-      break;
-    }
-    case Method::kNasuFerry: {
-      double hull_sq = 0;
-      if (auto given = source.get(kHullSq)) {
-        hull_sq = *given;
-      } else {
-        fit_shell(source, name, out);
-        hull_sq = out.shell->kappa_over_B_sq;
-      }
-      out.kappa_over_B_sq = hydro::kappa_over_B_nasu_ferry_sq(hull_sq, source.need(kSuperSq, name),
-                                                              out.breadth_m, condition_draft());
-      break;
-    }
-    case Method::kNasuPassenger:
-      out.kappa_over_B_sq =
-          hydro::kappa_over_B_nasu_passenger_sq(source.need(kL, name), out.breadth_m, condition_draft());
-      break;
-    case Method::kHullShell:
-      fit_shell(source, name, out);
-      out.kappa_over_B_sq = out.shell->kappa_over_B_sq;
-      break;
-  }
-  if (!(out.kappa_over_B_sq > 0)) {
-    throw std::domain_error("(kappa/B)^2 = " + std::to_string(out.kappa_over_B_sq) +
-                            " <= 0: the particulars are outside the estimator's range");
-  }
-  return out;
 }
 
 std::string format(double value) {
@@ -269,58 +142,31 @@ void write_whole(const std::string& path, const std::string& text) {
   }
 }
 
-int run_fleet(Method method, const Args& args, hydro::KatoShipType ship_type) {
+int run_fleet(hydro::KappaMethod method, const Args& args, hydro::KatoShipType ship_type) {
   const std::string path = args.required_text("csv");
-  hydro::CsvTable table;
+  hydro::FleetKappa fleet;
   try {
-    table = hydro::CsvTable::read_file(path);
+    fleet = hydro::estimate_fleet_kappa(hydro::CsvTable::read_file(path), method, ship_type);
   } catch (const hydro::CsvError& error) {
     throw UsageError(error.what());
   }
-  const std::string measured_column =
-      method == Method::kHullShell ? "hull_kappa_over_B_sq" : "kappa_over_B_sq";
-  const auto measured_index = table.find_column(measured_column);
-  const auto id_index = table.find_column("no");
-
+  const bool shell = method == hydro::KappaMethod::kHullShell;
   std::ostringstream out;
   out << "ship,kappa_over_B_sq,kappa_over_B";
-  if (method == Method::kHullShell) out << ",KG_h_m,form_clamped";
-  if (measured_index) out << ",measured_kappa_over_B_sq,rel_error";
+  if (shell) out << ",KG_h_m,form_clamped";
+  if (fleet.has_measured) out << ",measured_kappa_over_B_sq,rel_error";
   out << "\n";
-  double sum_error = 0, worst_error = 0;
-  for (std::size_t row = 0; row < table.row_count(); ++row) {
-    try {
-      const RowSource source(table, row);
-      const Estimate e = estimate(method, source, ship_type);
-      out << (id_index ? table.cell(row, *id_index) : std::to_string(row + 1)) << ','
-          << format(e.kappa_over_B_sq) << ',' << format(std::sqrt(e.kappa_over_B_sq));
-      if (method == Method::kHullShell) {
-        out << ',' << format(e.shell->kg_m) << ',' << (e.form->validity().ok() ? 0 : 1);
-      }
-      if (measured_index) {
-        const double measured = table.number(row, *measured_index);
-        if (!(measured > 0)) {
-          throw hydro::CsvError(path + ":" + std::to_string(table.line_of(row)) + ": column '" +
-                                measured_column + "': expected a number > 0, got '" +
-                                table.cell(row, *measured_index) + "'");
-        }
-        const double error = e.kappa_over_B_sq / measured - 1.0;
-        sum_error += std::abs(error);
-        worst_error = std::max(worst_error, std::abs(error));
-        out << ',' << format(measured) << ',' << format(error);
-      }
-      out << "\n";
-    } catch (const hydro::CsvError& error) {
-      throw UsageError(error.what());
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(path + ":" + std::to_string(table.line_of(row)) + ": " + error.what());
-    } catch (const std::domain_error& error) {
-      throw UsageError(path + ":" + std::to_string(table.line_of(row)) + ": " + error.what());
-    }
+  for (const hydro::FleetShip& ship : fleet.ships) {
+    const hydro::KappaEstimate& e = ship.estimate;
+    out << ship.id << ',' << format(e.kappa_over_B_sq) << ',' << format(std::sqrt(e.kappa_over_B_sq));
+    if (shell) out << ',' << format(e.shell->kg_m) << ',' << (e.form->validity().ok() ? 0 : 1);
+    if (ship.rel_error)
+      out << ',' << format(*ship.measured_kappa_over_B_sq) << ',' << format(*ship.rel_error);
+    out << "\n";
   }
-  if (measured_index && table.row_count() > 0) {
-    out << "mean_abs_rel_error=" << format(sum_error / static_cast<double>(table.row_count()))
-        << " max_abs_rel_error=" << format(worst_error) << "\n";
+  if (fleet.mean_abs_rel_error) {
+    out << "mean_abs_rel_error=" << format(*fleet.mean_abs_rel_error)
+        << " max_abs_rel_error=" << format(*fleet.max_abs_rel_error) << "\n";
   } else {
     out << "mean_abs_rel_error=NA max_abs_rel_error=NA\n";
   }
@@ -332,7 +178,7 @@ int run_fleet(Method method, const Args& args, hydro::KatoShipType ship_type) {
   return kExitOk;
 }
 
-int run_single(Method method, const Args& args, hydro::KatoShipType ship_type) {
+int run_single(hydro::KappaMethod method, const Args& args, hydro::KatoShipType ship_type) {
   // Every number given must be finite; dimensions and GM must be > 0 (names the option otherwise).
   for (const auto& field : kFields) {
     const std::string option = field.option;
@@ -345,10 +191,16 @@ int run_single(Method method, const Args& args, hydro::KatoShipType ship_type) {
     }
   }
   if (args.has("out")) throw UsageError("option --out needs --csv");
-  const OptionSource source(args);
-  Estimate e;
+  hydro::KappaValues particulars;
+  for (const auto& field : kFields) {
+    if (auto value = args.number(field.option); value && field.input) particulars.set(*field.input, *value);
+  }
+  hydro::KappaEstimate e;
   try {
-    e = estimate(method, source, ship_type);
+    e = hydro::estimate_kappa(method, particulars, ship_type);
+  } catch (const hydro::KappaInputMissing& missing) {
+    throw UsageError(std::string("option --") + option_of(missing.input()) + " is required by --method " +
+                     hydro::kappa_method_name(method) + " (a number)");
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   } catch (const std::domain_error& error) {
@@ -361,7 +213,7 @@ int run_single(Method method, const Args& args, hydro::KatoShipType ship_type) {
 
   if (args.flag("json")) {
     nlohmann::json j;
-    j["method"] = method_name(method);
+    j["method"] = hydro::kappa_method_name(method);
     j["kappa_over_B"] = kappa_over_B;
     j["kappa_over_B_sq"] = e.kappa_over_B_sq;
     j["kappa_m"] = kappa_m;
@@ -384,7 +236,7 @@ int run_single(Method method, const Args& args, hydro::KatoShipType ship_type) {
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
-  std::cout << "method: " << method_name(method) << "\n"
+  std::cout << "method: " << hydro::kappa_method_name(method) << "\n"
             << "kappa/B = " << format(kappa_over_B) << "\n"
             << "(kappa/B)^2 = " << format(e.kappa_over_B_sq) << "\n"
             << "kappa = " << format(kappa_m) << " m\n";
@@ -409,7 +261,7 @@ int run_kappa(const std::vector<std::string>& arguments) {
   for (const auto& field : kFields) value_options.emplace_back(field.option);
   const Args args(arguments, value_options, {"json"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
-  const Method method = parse_method(args.required_text("method"));
+  const hydro::KappaMethod method = parse_method(args.required_text("method"));
   const hydro::KatoShipType ship_type = parse_ship_type(args.text("ship-type").value_or("passenger-cargo"));
   if (args.has("csv")) {
     if (args.flag("json")) throw UsageError("option --json cannot be combined with --csv");

@@ -3,6 +3,7 @@ add_executable(test_hydro
   test_csv.cpp
   test_derivatives.cpp
   test_kappa.cpp
+  test_kappa_fleet.cpp
   test_nasu_hull.cpp
   test_nomoto.cpp
   test_reference_integrator.cpp
