@@ -12,9 +12,9 @@
 //   floor/euler             hydro::run_reference, forward Euler, open water, the same 35 deg rudder (ideal),
 //                           for as many steps as the engine takes substeps (25000 of 0.04 s): one force
 //                           evaluation per engine substep.
-// The tactical diameter is computed here, minimally: |y - y0| where the heading has changed by 180 deg
-// (interpolated between samples), as cmd_trial.cpp does (that logic lives only in the command). Converged
-// when the two steps' diameters differ by <= 1 %.
+// The tactical diameter is the trial's own (scenes::measure_turning_circle on the run's samples: |y - y0|
+// where the heading has changed by 180 deg, interpolated between samples), measured inside the timed trial.
+// Converged when the two steps' diameters differ by <= 1 %.
 // Target (trial issue): <= 40 ms per 1000 s trial (the Python MMG peer shipmmg's adaptive RK45 turning
 // circle, 39 ms). The issue asks for wall time; on an idle machine wall = CPU for this single-threaded run.
 // Both are printed and both verdicts given; when wall exceeds CPU by more than 20 % the machine was busy
@@ -71,22 +71,11 @@ engine::ScenarioConfig trial_config(int step_divisor) {
   return scenes::load_scene(file, o).config;
 }
 
-// |y - y0| (m) where the unwrapped heading has first changed by 180 deg, interpolated; NaN when never.
+// The tactical diameter (m) of the run's samples: scenes::measure_turning_circle, as `shipsim trial turning`
+// measures it; NaN when the heading never changes by 180 deg.
 double tactical_diameter_m(const std::vector<engine::Sample>& samples) {
-  double unwrapped = 0;
-  for (std::size_t k = 1; k < samples.size(); ++k) {
-    double step = samples[k].heading_rad - samples[k - 1].heading_rad;
-    step = std::remainder(step, 2 * hydro::kPi);
-    const double before = std::abs(unwrapped);
-    unwrapped += step;
-    const double after = std::abs(unwrapped);
-    if (before < hydro::kPi && after >= hydro::kPi) {
-      const double f = (hydro::kPi - before) / (after - before);
-      const double y0 = samples[0].y_m;
-      return std::abs((1 - f) * (samples[k - 1].y_m - y0) + f * (samples[k].y_m - y0));
-    }
-  }
-  return std::nan("");
+  return scenes::measure_turning_circle(scenes::trial_track(samples))
+      .tactical_diameter_m.value_or(std::nan(""));
 }
 
 struct TrialOutcome {

@@ -1,6 +1,11 @@
 #include "scenes/trial.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include "engine/ship_model.hpp"
+#include "hydro/units.hpp"
 
 namespace scenes {
 namespace {
@@ -44,6 +49,313 @@ std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, doubl
   add("outputs.interval_s", scene.document.text("run.time_step_s"));
   add("outputs.timeseries", "true");
   return o;
+}
+
+// ---- A recorded trial run and its measures ----
+
+std::vector<double> unwrap_heading_deg(const std::vector<double>& heading_deg) {
+  std::vector<double> out;
+  out.reserve(heading_deg.size());
+  double unwrapped = 0;
+  for (std::size_t k = 0; k < heading_deg.size(); ++k) {
+    if (k == 0) {
+      unwrapped = heading_deg[0];
+    } else {
+      double step = heading_deg[k] - heading_deg[k - 1];
+      while (step > 180) step -= 360;
+      while (step < -180) step += 360;
+      unwrapped += step;
+    }
+    out.push_back(unwrapped);
+  }
+  return out;
+}
+
+TrialTrack trial_track(const RunReport& report) {
+  const auto& columns = report.timeseries.columns;
+  const auto index = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::size_t it = index("t_s"), ix = index("x_m"), iy = index("y_m"), ih = index("heading_deg"),
+                    ir = index("rudder_deg");
+  TrialTrack track;
+  track.stop_reason = report.summary.stop_reason;
+  std::vector<double> heading_deg;
+  for (const auto& row : report.timeseries.rows) {
+    track.t_s.push_back(row[it]);
+    track.x_m.push_back(row[ix]);
+    track.y_m.push_back(row[iy]);
+    heading_deg.push_back(row[ih]);
+    track.rudder_deg.push_back(row[ir]);
+  }
+  track.heading_deg = unwrap_heading_deg(heading_deg);
+  return track;
+}
+
+TrialTrack trial_track(const std::vector<engine::Sample>& samples) {
+  TrialTrack track;
+  std::vector<double> heading_deg;
+  for (const engine::Sample& s : samples) {
+    track.t_s.push_back(s.time_s);
+    track.x_m.push_back(s.x_m);
+    track.y_m.push_back(s.y_m);
+    heading_deg.push_back(hydro::rad_to_deg(s.heading_rad));
+    track.rudder_deg.push_back(hydro::rad_to_deg(s.rudder_rad));
+  }
+  track.heading_deg = unwrap_heading_deg(heading_deg);
+  return track;
+}
+
+std::optional<double> at_heading_change(const TrialTrack& track, double angle_deg,
+                                        const std::vector<double>& of) {
+  const std::vector<double>& h = track.heading_deg;
+  for (std::size_t k = 1; k < h.size(); ++k) {
+    const double a = std::abs(h[k - 1] - h[0]);
+    const double b = std::abs(h[k] - h[0]);
+    if (a < angle_deg && b >= angle_deg) {
+      const double f = (angle_deg - a) / (b - a);
+      return of[k - 1] + f * (of[k] - of[k - 1]);
+    }
+  }
+  return std::nullopt;
+}
+
+TurningCircle measure_turning_circle(const TrialTrack& track) {
+  // Advance: along the approach course (x) from the execute point; transfer and tactical diameter: lateral.
+  std::vector<double> dx(track.x_m.size()), dy(track.y_m.size());
+  for (std::size_t k = 0; k < dx.size(); ++k) {
+    dx[k] = track.x_m[k] - track.x_m[0];
+    dy[k] = std::abs(track.y_m[k] - track.y_m[0]);
+  }
+  TurningCircle circle;
+  circle.advance_m = at_heading_change(track, 90, dx);
+  circle.transfer_m = at_heading_change(track, 90, dy);
+  circle.tactical_diameter_m = at_heading_change(track, 180, dy);
+  circle.time_to_180_s = at_heading_change(track, 180, track.t_s);
+  return circle;
+}
+
+std::optional<double> distance_to_heading_change_m(const TrialTrack& track, double angle_deg) {
+  std::vector<double> travelled(track.t_s.size(), 0);
+  for (std::size_t k = 1; k < travelled.size(); ++k) {
+    travelled[k] =
+        travelled[k - 1] + std::hypot(track.x_m[k] - track.x_m[k - 1], track.y_m[k] - track.y_m[k - 1]);
+  }
+  return at_heading_change(track, angle_deg, travelled);
+}
+
+StoppingMeasures measure_stopping(const TrialTrack& track) {
+  StoppingMeasures m;
+  for (std::size_t k = 1; k < track.t_s.size(); ++k) {
+    m.track_reach_m += std::hypot(track.x_m[k] - track.x_m[k - 1], track.y_m[k] - track.y_m[k - 1]);
+  }
+  m.stopped = track.stop_reason == "dead_in_water";
+  if (!track.t_s.empty()) {
+    m.time_to_stop_s = track.t_s.back();
+    m.head_reach_m = track.x_m.back() - track.x_m.front();
+    m.lateral_deviation_m = track.y_m.back() - track.y_m.front();
+    m.final_heading_change_deg = track.heading_deg.back() - track.heading_deg.front();
+  }
+  return m;
+}
+
+std::optional<double> zigzag_reversal_time_s(const TrialTrack& track, const RudderOrder& order,
+                                             double check_angle_deg) {
+  const double target = order.rudder_deg > 0 ? check_angle_deg : -check_angle_deg;
+  for (std::size_t k = 0; k < track.t_s.size(); ++k) {
+    if (track.t_s[k] <= order.time_s) continue;
+    if ((order.rudder_deg > 0 && track.heading_deg[k] >= target) ||
+        (order.rudder_deg < 0 && track.heading_deg[k] <= target)) {
+      return track.t_s[k];
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<double> zigzag_overshoots_deg(const TrialTrack& track, const std::vector<RudderOrder>& schedule,
+                                          double check_angle_deg) {
+  std::vector<double> overshoots;
+  // Order r (r >= 1) is the r-th reversal; its overshoot is the heading's extreme until the next one.
+  for (std::size_t r = 1; r + 1 < schedule.size() && overshoots.size() < 2; ++r) {
+    const double start = schedule[r].time_s;
+    const double end = schedule[r + 1].time_s;
+    double extreme = 0;
+    for (std::size_t k = 0; k < track.t_s.size(); ++k) {
+      if (track.t_s[k] < start || track.t_s[k] > end) continue;
+      extreme = schedule[r].rudder_deg < 0 ? std::max(extreme, track.heading_deg[k])
+                                           : std::min(extreme, track.heading_deg[k]);
+    }
+    overshoots.push_back(std::abs(extreme) - check_angle_deg);
+  }
+  return overshoots;
+}
+
+// ---- Criteria ----
+
+ZigzagLimits zigzag_10_limits(double L_over_V_s) {
+  const double lv = L_over_V_s;
+  ZigzagLimits limits;
+  limits.first_overshoot_deg = lv < 10 ? 10 : lv >= 30 ? 20 : 5 + lv / 2;
+  limits.second_overshoot_deg = lv < 10 ? 25 : lv >= 30 ? 40 : 17.5 + 0.75 * lv;
+  return limits;
+}
+
+bool TrialResult::pass() const {
+  return std::all_of(criteria.begin(), criteria.end(), [](const TrialCriterion& c) { return c.pass(); });
+}
+
+std::vector<TrialCriterion> turning_criteria(const TurningTrial& trial, double length_m) {
+  const double L = length_m;
+  std::vector<TrialCriterion> criteria;
+  for (const auto& [name, side] :
+       {std::pair{"starboard", &trial.starboard}, std::pair{"port", &trial.port}}) {
+    criteria.push_back(
+        {std::string(name) + ": advance", side->circle.advance_m.value_or(-1) / L, kAdvanceLimit_L, "L"});
+    criteria.push_back({std::string(name) + ": tactical diameter",
+                        side->circle.tactical_diameter_m.value_or(-1) / L, kTacticalDiameterLimit_L, "L"});
+  }
+  criteria.push_back({"initial turning: distance to 10 deg heading change",
+                      trial.distance_to_10_deg_m.value_or(-1) / L, kInitialTurningLimit_L, "L"});
+  return criteria;
+}
+
+std::vector<TrialCriterion> zigzag_criteria(const ZigzagTrial& trial, double L_over_V_s) {
+  const ZigzagLimits limits = zigzag_10_limits(L_over_V_s);
+  return {{"10/10 zigzag: first overshoot", trial.ten.first_overshoot_deg.value_or(-1),
+           limits.first_overshoot_deg, "deg"},
+          {"10/10 zigzag: second overshoot", trial.ten.second_overshoot_deg.value_or(-1),
+           limits.second_overshoot_deg, "deg"},
+          {"20/20 zigzag: first overshoot", trial.twenty.first_overshoot_deg.value_or(-1),
+           kZigzag20FirstOvershootLimit_deg, "deg"}};
+}
+
+std::vector<TrialCriterion> stopping_criteria(const StoppingTrial& trial, double length_m) {
+  const StoppingMeasures& m = trial.measures;
+  return {{"stopping: track reach", m.stopped ? m.track_reach_m / length_m : -1, kTrackReachLimit_L, "L"}};
+}
+
+// ---- Running the trials ----
+
+namespace {
+
+TrialTrack run_track(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  const Scene scene = load_scene(file, overrides);
+  return trial_track(run_scene(scene));
+}
+
+// The scene's overrides with the rudder fixed at rudder_deg.
+std::vector<Override> fixed_rudder(std::vector<Override> overrides, double rudder_deg) {
+  overrides.push_back({"control.controller", "fixed", "trial"});
+  overrides.push_back({"control.rudder_deg", number_text(rudder_deg), "trial"});
+  return overrides;
+}
+
+ZigzagTest run_zigzag_test(const std::filesystem::path& file, const Scene& scene, bool keep_canal,
+                           double angle_deg) {
+  const double lv = scene.config.ship.L_m / scene.config.initial.speed_m_s;
+  const double duration_s = std::min(6000.0, 12 * lv + 200);
+  // Reversal at the first step where the heading passes +-angle; replays add one reversal each.
+  std::vector<RudderOrder> schedule = {{0.0, angle_deg}};
+  TrialTrack track;
+  for (int reversal = 0; reversal < 5; ++reversal) {
+    std::string points = "[";
+    for (const RudderOrder& order : schedule) {
+      points += (points.size() > 1 ? ", " : "") + std::string("{time_s: ") + number_text(order.time_s) +
+                ", rudder_deg: " + number_text(order.rudder_deg) + "}";
+    }
+    points += "]";
+    auto overrides = trial_overrides(scene, keep_canal, duration_s);
+    overrides.push_back({"control.controller", "scheduled", "trial"});
+    overrides.push_back({"control.schedule.interpolation", "step", "trial"});
+    overrides.push_back({"control.schedule.points", points, "trial"});
+    track = run_track(file, overrides);
+    const std::optional<double> when = zigzag_reversal_time_s(track, schedule.back(), angle_deg);
+    if (!when) break;
+    schedule.push_back({*when, -schedule.back().rudder_deg});
+  }
+  ZigzagTest test;
+  test.rudder_deg = angle_deg;
+  test.check_angle_deg = angle_deg;
+  for (std::size_t r = 1; r < schedule.size(); ++r) test.reversal_times_s.push_back(schedule[r].time_s);
+  const std::vector<double> overshoots = zigzag_overshoots_deg(track, schedule, angle_deg);
+  if (overshoots.size() > 0) test.first_overshoot_deg = overshoots[0];
+  if (overshoots.size() > 1) test.second_overshoot_deg = overshoots[1];
+  return test;
+}
+
+}  // namespace
+
+TurningTrial run_turning_trial(const std::filesystem::path& file, const Scene& scene, bool keep_canal) {
+  const double L = scene.config.ship.L_m;
+  const double V = scene.config.initial.speed_m_s;
+  const double max_rudder_deg = hydro::rad_to_deg(scene.config.ship.rudder_actuator.max_angle_rad);
+  const double duration_s = std::min(6000.0, 4 * 2 * hydro::kPi * L / V + 300);
+  TurningTrial trial;
+  for (const double sign : {1.0, -1.0}) {
+    auto overrides = fixed_rudder(trial_overrides(scene, keep_canal, duration_s), sign * max_rudder_deg);
+    overrides.push_back({"control.max_command_deg", number_text(max_rudder_deg), "trial"});
+    TurningSide& side = sign > 0 ? trial.starboard : trial.port;
+    side.rudder_deg = sign * max_rudder_deg;
+    side.circle = measure_turning_circle(run_track(file, overrides));
+  }
+  // Initial turning ability: 10 deg rudder; distance travelled until 10 deg of heading change.
+  const auto overrides = fixed_rudder(trial_overrides(scene, keep_canal, std::min(3000.0, 20 * L / V)),
+                                      trial.initial_rudder_deg);
+  trial.distance_to_10_deg_m = distance_to_heading_change_m(run_track(file, overrides), 10);
+  return trial;
+}
+
+ZigzagTrial run_zigzag_trial(const std::filesystem::path& file, const Scene& scene, bool keep_canal) {
+  ZigzagTrial trial;
+  trial.ten = run_zigzag_test(file, scene, keep_canal, 10.0);
+  trial.twenty = run_zigzag_test(file, scene, keep_canal, 20.0);
+  return trial;
+}
+
+StoppingTrial run_stopping_trial(const std::filesystem::path& file, const Scene& scene, bool keep_canal) {
+  const engine::ShipConfig& ship = scene.config.ship;
+  const double V = scene.config.initial.speed_m_s;
+  StoppingTrial trial;
+  trial.propulsion = ship.propulsion;
+  // The engine's own surge parameters (mass, added mass, resistance, thrust) of this ship at this speed.
+  trial.surge = engine::ShipModel(ship, scene.config.environment, V).surge();
+  const hydro::SurgeParameters& sp = trial.surge;
+  // Long enough for any ship the schema admits: the 1-DOF reference stop time, doubled, plus a margin.
+  trial.reference_1dof = hydro::crash_stop_reference(sp, V, 0.05, 1e6);
+  trial.instant_reversal =
+      hydro::crash_stop_instant(sp.surge_mass_kg(), sp.resistance_N_s2_m2, sp.astern_force_N, V);
+  const double duration_s = 2 * trial.reference_1dof.time_s + 600;
+  auto overrides = fixed_rudder(trial_overrides(scene, keep_canal, duration_s), 0);
+  overrides.push_back({"ship.hydro.surge", "propulsion", "trial"});
+  overrides.push_back({"control.full_astern_at_s", "0", "trial"});
+  overrides.push_back({"run.stop.when_dead_in_water", "true", "trial"});
+  const TrialTrack track = run_track(file, overrides);
+  trial.stop_reason = track.stop_reason;
+  trial.measures = measure_stopping(track);
+  return trial;
+}
+
+TrialResult run_trial(const std::filesystem::path& file, const Scene& scene, TrialKind kind,
+                      bool keep_canal) {
+  TrialResult result;
+  result.kind = kind;
+  result.length_m = scene.config.ship.L_m;
+  result.speed_m_s = scene.config.initial.speed_m_s;
+  switch (kind) {
+    case TrialKind::kTurning:
+      result.turning = run_turning_trial(file, scene, keep_canal);
+      result.criteria = turning_criteria(*result.turning, result.length_m);
+      break;
+    case TrialKind::kZigzag:
+      result.zigzag = run_zigzag_trial(file, scene, keep_canal);
+      result.criteria = zigzag_criteria(*result.zigzag, result.length_m / result.speed_m_s);
+      break;
+    case TrialKind::kStopping:
+      result.stopping = run_stopping_trial(file, scene, keep_canal);
+      result.criteria = stopping_criteria(*result.stopping, result.length_m);
+      break;
+  }
+  return result;
 }
 
 }  // namespace scenes

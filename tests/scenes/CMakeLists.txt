@@ -1,6 +1,7 @@
 # Tests of the scenes library and of the shipsim commands it backs (run, check, validate, sweep, merge, table):
 # the malformed-file table, every example scene against the numbers of its paper or engine test, the sweep's
-# resume/shard/merge contract, and exit codes of the built executable (SHIPSIM_EXE).
+# resume/shard/merge contract, the trial library (test_trial), and exit codes of the built executable
+# (SHIPSIM_EXE).
 add_executable(test_scenes
   test_validation.cpp
   test_examples.cpp
@@ -8,6 +9,7 @@ add_executable(test_scenes
   test_cli.cpp
   test_mesh_hull.cpp
   test_outcome.cpp
+  test_trial.cpp
 )
 target_link_libraries(test_scenes PRIVATE scenes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_scenes PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"

@@ -1,11 +1,25 @@
 #pragma once
-// The scene changes shared by the standard manoeuvring trials (shipsim trial) and their benchmark
-// (bench_trial).
+// The standard manoeuvring trials of IMO MSC.137(76) on a scene's ship (turning, zigzag, stopping): the scene
+// changes they share with their benchmark (bench_trial), the evaluation of a recorded run (the searches for a
+// heading change, overshoots, reaches), the criteria, and running a whole trial, as typed results.
+// `shipsim trial` prints them as JSON.
+//
+// The trials run the scene's ship on the Bullet engine. Zigzag rudder reversals are triggered by the heading:
+// the engine's controllers have no zigzag mode, so the trial replays the run with a rudder schedule, adding
+// one reversal at the first step where the heading passes the check angle (the runs are deterministic, so
+// each replay reproduces the previous one up to the new reversal): the same as a heading-triggered controller
+// evaluated once per step.
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/config.hpp"
+#include "engine/recorder.hpp"
+#include "hydro/surge.hpp"
 #include "scenes/document.hpp"
+#include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
 
 namespace scenes {
@@ -15,5 +29,153 @@ namespace scenes {
 // `origin` names the caller in messages.
 std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, double duration_s,
                                       const std::string& origin = "trial");
+
+// ---- A recorded trial run and its measures ----
+
+// A trial's run, one entry per sample: time (s), earth position of G (m), heading (deg) unwrapped so that a
+// full turn reads 360, rudder angle (deg).
+struct TrialTrack {
+  std::vector<double> t_s, x_m, y_m, heading_deg, rudder_deg;
+  std::string stop_reason;  // why the run ended (RunSummary::stop_reason; empty from engine samples)
+};
+
+// Headings (deg) made continuous: each step between samples is taken in [-180, 180]; the first stays.
+std::vector<double> unwrap_heading_deg(const std::vector<double>& heading_deg);
+// The track of a run's time series (its columns t_s, x_m, y_m, heading_deg, rudder_deg).
+TrialTrack trial_track(const RunReport& report);
+// The track of the engine's samples (bench_trial runs engine::Simulation itself).
+TrialTrack trial_track(const std::vector<engine::Sample>& samples);
+
+// The first point where the heading has changed by angle_deg (> 0) from the first sample, |psi - psi_0|
+// reaching it between two samples, with `of` (one value per sample) interpolated linearly there; nullopt when
+// the heading never changes that much.
+std::optional<double> at_heading_change(const TrialTrack& track, double angle_deg,
+                                        const std::vector<double>& of);
+
+// A turning circle's measures from the execute point (the first sample; MSC/Circ.1053 definitions).
+struct TurningCircle {
+  std::optional<double> advance_m;            // along the approach course (x) at 90 deg of heading change
+  std::optional<double> transfer_m;           // |lateral| (y) at 90 deg
+  std::optional<double> tactical_diameter_m;  // |lateral| at 180 deg
+  std::optional<double> time_to_180_s;        // from the execute point
+};
+TurningCircle measure_turning_circle(const TrialTrack& track);
+
+// The distance travelled along the track (m) until the heading has changed by angle_deg (the initial turning
+// ability's measure at 10 deg).
+std::optional<double> distance_to_heading_change_m(const TrialTrack& track, double angle_deg);
+
+// A crash stop's measures.
+struct StoppingMeasures {
+  bool stopped = false;                 // the run ended dead in the water
+  double time_to_stop_s = 0;            // the last sample's time (the order is at t = 0)
+  double track_reach_m = 0;             // distance along the track
+  double head_reach_m = 0;              // along the approach course (x)
+  double lateral_deviation_m = 0;       // y at the end from the start
+  double final_heading_change_deg = 0;  // heading at the end from the start
+};
+StoppingMeasures measure_stopping(const TrialTrack& track);
+
+// A rudder order of a zigzag's schedule: from time_s (s) the rudder is at rudder_deg (deg, + starboard).
+struct RudderOrder {
+  double time_s = 0;
+  double rudder_deg = 0;
+};
+// When the last order has to be reversed: the time of the first sample after its time where the heading has
+// passed the check angle on its side (>= +check for a starboard rudder, <= -check for port); nullopt when
+// never.
+std::optional<double> zigzag_reversal_time_s(const TrialTrack& track, const RudderOrder& order,
+                                             double check_angle_deg);
+// The overshoots (deg): how far the heading goes beyond the check angle between the 1st and 2nd reversal,
+// and between the 2nd and 3rd; at most two, fewer when the schedule has fewer reversals.
+std::vector<double> zigzag_overshoots_deg(const TrialTrack& track, const std::vector<RudderOrder>& schedule,
+                                          double check_angle_deg);
+
+// ---- Criteria (MSC.137(76) section 5) ----
+
+// One criterion and its verdict.
+struct TrialCriterion {
+  std::string name;   // "starboard: advance", "10/10 zigzag: first overshoot", ...
+  double value = -1;  // the measure in `unit`; negative when the manoeuvre never reached it
+  double limit = 0;   // the largest value that passes, in `unit`
+  std::string unit;   // "L" (ship lengths) or "deg"
+  bool pass() const { return value >= 0 && value <= limit; }
+};
+
+// 10/10 zigzag limits (deg) as functions of L/V (s), MSC.137(76) 5.4.1: first overshoot 10 deg below
+// L/V 10 s, 20 deg from 30 s, 5 + (L/V)/2 between; second overshoot 25, 40, 17.5 + 0.75 L/V.
+struct ZigzagLimits {
+  double first_overshoot_deg = 0;
+  double second_overshoot_deg = 0;
+};
+ZigzagLimits zigzag_10_limits(double L_over_V_s);
+inline constexpr double kZigzag20FirstOvershootLimit_deg = 25;  // 5.4.2
+inline constexpr double kAdvanceLimit_L = 4.5;                  // 5.3.1
+inline constexpr double kTacticalDiameterLimit_L = 5.0;         // 5.3.1
+inline constexpr double kInitialTurningLimit_L = 2.5;           // 5.2.1, at 10 deg rudder
+inline constexpr double kTrackReachLimit_L = 15.0;              // 5.3.3 (20 L may be accepted)
+inline constexpr double kTrackReachExtendedLimit_L = 20.0;
+
+// ---- Running the trials ----
+
+// One side of the turning trial: hard over to rudder_deg.
+struct TurningSide {
+  double rudder_deg = 0;
+  TurningCircle circle;
+};
+struct TurningTrial {
+  TurningSide starboard, port;
+  double initial_rudder_deg = 10;              // initial turning ability
+  std::optional<double> distance_to_10_deg_m;  // distance travelled to 10 deg of heading change
+};
+
+// One zigzag test: the rudder to +rudder_deg, reversed each time the heading passes the check angle.
+struct ZigzagTest {
+  double rudder_deg = 0;
+  double check_angle_deg = 0;
+  std::vector<double> reversal_times_s;
+  std::optional<double> first_overshoot_deg, second_overshoot_deg;
+};
+struct ZigzagTrial {
+  ZigzagTest ten, twenty;  // 10/10 and 20/20
+};
+
+// The crash stop (MSC.137(76) 5.3.3, MSC/Circ.1053): full astern at t = 0 with the rudder midships, on the
+// propulsion surge model (hydro/surge.hpp), until dead in the water.
+struct StoppingTrial {
+  StoppingMeasures measures;
+  std::string stop_reason;
+  engine::PropulsionConfig propulsion;  // the scene's surge model parameters
+  hydro::SurgeParameters surge;         // the engine's, for this ship at this speed
+  hydro::CrashStop reference_1dof;      // the RK4 1-DOF reference of the same surge equation
+  hydro::CrashStop instant_reversal;    // the closed form for instantaneous reversal
+};
+
+enum class TrialKind { kTurning, kZigzag, kStopping };
+
+struct TrialResult {
+  TrialKind kind = TrialKind::kTurning;
+  double length_m = 0;   // L
+  double speed_m_s = 0;  // V, the scene's initial speed
+  std::optional<TurningTrial> turning;
+  std::optional<ZigzagTrial> zigzag;
+  std::optional<StoppingTrial> stopping;
+  std::vector<TrialCriterion> criteria;
+  bool pass() const;  // every criterion passes
+};
+
+// Runs the trial on the ship of the scene loaded from scene_file (`scene`, loaded from it without overrides,
+// gives L, V and the hard-over angle), in deep open water unless keep_canal. Throws SceneError when the
+// trial's overrides make the scene invalid, std::runtime_error when a run cannot start.
+TrialResult run_trial(const std::filesystem::path& scene_file, const Scene& scene, TrialKind kind,
+                      bool keep_canal = false);
+// The single trials and their criteria (run_trial composes them).
+TurningTrial run_turning_trial(const std::filesystem::path& scene_file, const Scene& scene, bool keep_canal);
+ZigzagTrial run_zigzag_trial(const std::filesystem::path& scene_file, const Scene& scene, bool keep_canal);
+StoppingTrial run_stopping_trial(const std::filesystem::path& scene_file, const Scene& scene,
+                                 bool keep_canal);
+std::vector<TrialCriterion> turning_criteria(const TurningTrial& trial, double length_m);
+std::vector<TrialCriterion> zigzag_criteria(const ZigzagTrial& trial, double L_over_V_s);
+std::vector<TrialCriterion> stopping_criteria(const StoppingTrial& trial, double length_m);
 
 }  // namespace scenes
