@@ -1,5 +1,7 @@
 # The shipsim command: composes hydro, engine, scenes and render. Each subcommand is one cmd_*.cpp
-# compiled straight into the executable (so its self-registration is never dropped by the linker).
+# compiled straight into the executable (so its self-registration is never dropped by the linker); what
+# tests and benchmarks need of it too is the library shipsim_core (lib/: the run folder -> render snapshot).
+add_subdirectory(lib)
 add_executable(shipsim
   main.cpp
   command.cpp
@@ -22,6 +24,7 @@ target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
 target_link_libraries(shipsim PRIVATE assets)
 target_link_libraries(shipsim PRIVATE scenes)
 target_link_libraries(shipsim PRIVATE render)
+target_link_libraries(shipsim PRIVATE shipsim_core)
 shipsim_warnings(shipsim)
 # The executable lands at the top of the build folder: build/shipsim.
 set_target_properties(shipsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,172 +1,11 @@
 #include "run_render.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <fstream>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
-
-#include "assets/hull_generator.hpp"
-#include "assets/mesh_checks.hpp"
 #include "command.hpp"
-#include "engine/canal.hpp"
-#include "hydro/csv.hpp"
-#include "render/run_table.hpp"
-#include "scenes/scene.hpp"
+#include "shipsim/run_folder.hpp"
 
 namespace shipsim {
-namespace {
-
-render::Mesh to_render_mesh(const assets::TriangleMesh& mesh, std::string name, render::Rgba colour,
-                            bool flat_shaded) {
-  render::Mesh out;
-  out.name = std::move(name);
-  out.positions_m = mesh.vertices_m;
-  out.triangles = mesh.triangles;
-  out.colour = colour;
-  out.flat_shaded = flat_shaded;
-  return out;
-}
-
-// A polyline along the canal at a fixed offset from the axis (m, + starboard), one point per `step_m`.
-render::Polyline axis_parallel(const engine::CanalGeometry& canal, double offset_m, std::string name,
-                               render::Rgba colour, double width_px) {
-  render::Polyline line;
-  line.name = std::move(name);
-  line.colour = colour;
-  line.width_px = width_px;
-  const double length_m = canal.length_m();
-  const int pieces = std::max(2, static_cast<int>(std::ceil(length_m / 25.0)));
-  for (int i = 0; i <= pieces; ++i) {
-    line.points_xy_m.push_back(canal.point_at_m(length_m * i / pieces, offset_m));
-  }
-  return line;
-}
-
-// The water surface between the banks (earth frame, z = 0), wound so its normal points up (-z). Its
-// stations are the bank meshes' (canal.meshes() with the default options), so that its edges are the banks'
-// waterline also along a bend, and the renderer can draw it as a tint (render::Renderer::water_covers_canal).
-render::Mesh water_strip(const engine::CanalGeometry& canal, double half_width_m) {
-  render::Mesh water;
-  water.name = "water";
-  water.colour = {0.15f, 0.35f, 0.55f, 0.45f};
-  const std::vector<double> stations = canal.mesh_stations_m(engine::CanalMeshOptions{});
-  const auto pieces = static_cast<std::uint32_t>(stations.size() - 1);
-  for (const double s : stations) {
-    for (double side : {-1.0, 1.0}) {
-      const Eigen::Vector2d p = canal.point_at_m(s, side * half_width_m);
-      water.positions_m.emplace_back(p.x(), p.y(), 0.0);
-    }
-  }
-  for (std::uint32_t i = 0; i < pieces; ++i) {
-    const std::uint32_t a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
-    water.triangles.push_back({a, c, b});
-    water.triangles.push_back({b, c, d});
-  }
-  return water;
-}
-
-render::RunHistory history_for(const scenes::Scene& scene) {
-  const engine::ScenarioConfig& config = scene.config;
-  const engine::ShipConfig& ship = config.ship;
-  const engine::CanalGeometry canal(config.canal);
-  render::RunHistory history;
-
-  // Canal: banks and bed as solids, the water strip, the axis and the paper's limit lines (b/2 - B).
-  const engine::CanalMeshes meshes = canal.meshes();
-  const render::Rgba bank{0.45f, 0.50f, 0.38f, 1.0f};
-  history.canal.meshes.push_back(to_render_mesh(meshes.port_bank, "port bank", bank, true));
-  history.canal.meshes.push_back(to_render_mesh(meshes.starboard_bank, "starboard bank", bank, true));
-  history.canal.meshes.push_back(to_render_mesh(meshes.bed, "bed", {0.55f, 0.50f, 0.40f, 1.0f}, true));
-  const double half_width_m = 0.5 * config.canal.width_m;
-  history.canal.centreline = axis_parallel(canal, 0.0, "axis", {1.0f, 1.0f, 1.0f, 0.8f}, 1.5);
-  const double limit_m = half_width_m - ship.B_m;
-  if (limit_m > 0) {
-    for (double side : {-1.0, 1.0}) {
-      history.canal.limit_lines.push_back(
-          axis_parallel(canal, side * limit_m, "limit line", {1.0f, 0.2f, 0.2f, 0.9f}, 2.0));
-    }
-  }
-  history.canal.water_mesh = water_strip(canal, half_width_m);
-  history.canal.depth_m = config.canal.depth_m;
-  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-  for (const auto& p : history.canal.water_mesh.positions_m) {
-    x_min = std::min(x_min, p.x()), x_max = std::max(x_max, p.x());
-    y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
-  }
-  history.canal.water = {x_min, x_max, y_min, y_max};
-
-  // Hull: the scene's mesh_file (kind mesh, already in the body frame), else the generated Nasu hull of the
-  // particulars, moved from the hull frame to G.
-  if (!scene.hull_mesh_B.vertices_m.empty()) {
-    history.hull.mesh = to_render_mesh(scene.hull_mesh_B, "hull", {0.62f, 0.16f, 0.12f, 1.0f}, false);
-    history.hull.length_m = ship.L_m;
-    history.hull.breadth_m = ship.B_m;
-    history.hull.draft_m = ship.d_m;
-    return history;
-  }
-  const hydro::NasuHullParticulars particulars = engine::hull_particulars(ship);
-  const assets::GeneratedHull hull = assets::generate_hull(particulars);
-  const assets::TriangleMesh hull_B =
-      assets::to_body_frame(hull.mesh_H, Eigen::Vector3d(0.0, 0.0, ship.d_m - ship.KG_m));
-  history.hull.mesh = to_render_mesh(hull_B, "hull", {0.62f, 0.16f, 0.12f, 1.0f}, false);
-  history.hull.length_m = ship.L_m;
-  history.hull.breadth_m = ship.B_m;
-  history.hull.draft_m = ship.d_m;
-  return history;
-}
-
-render::ColumnTable read_table(const std::filesystem::path& csv_path) {
-  const hydro::CsvTable csv = hydro::CsvTable::read_file(csv_path.string());
-  render::ColumnTable table;
-  table.columns = csv.columns();
-  table.rows.reserve(csv.row_count());
-  for (std::size_t row = 0; row < csv.row_count(); ++row) {
-    std::vector<double> values(csv.columns().size());
-    for (std::size_t column = 0; column < values.size(); ++column) values[column] = csv.number(row, column);
-    table.rows.push_back(std::move(values));
-  }
-  if (table.rows.empty()) throw UsageError(csv_path.string() + ": no rows to render");
-  return table;
-}
-
-std::vector<render::EventMarker> read_events(const std::filesystem::path& path,
-                                             const engine::CanalGeometry& canal) {
-  std::vector<render::EventMarker> markers;
-  if (!std::filesystem::exists(path)) return markers;
-  std::ifstream in(path);
-  nlohmann::json events;
-  try {
-    events = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& error) {
-    throw UsageError(path.string() + ": not valid JSON (" + error.what() + ")");
-  }
-  if (!events.is_array()) throw UsageError(path.string() + ": expected a JSON array of events");
-  for (const auto& event : events) {
-    render::EventMarker marker;
-    try {
-      marker.time_s = event.at("time_s").get<double>();
-      const Eigen::Vector2d p =
-          canal.point_at_m(event.at("station_m").get<double>(), event.at("offset_m").get<double>());
-      marker.position_m = {p.x(), p.y(), 0.0};
-      const std::string kind = event.at("kind").get<std::string>();
-      marker.kind = render::event_kind_from_name(kind);
-      marker.label = kind;
-      if (event.contains("detail")) {
-        const std::string detail = event.at("detail").get<std::string>();
-        marker.label += ": " + detail.substr(0, detail.find(';'));
-      }
-    } catch (const nlohmann::json::exception& error) {
-      throw UsageError(path.string() + ": an event lacks time_s, kind, station_m or offset_m (" +
-                       error.what() + ")");
-    }
-    markers.push_back(std::move(marker));
-  }
-  return markers;
-}
-
-}  // namespace
 
 const std::vector<std::string>& render_value_options() {
   static const std::vector<std::string> options{"camera", "size", "fps", "speedup", "poster-time", "ffmpeg"};
@@ -223,38 +62,20 @@ std::string render_options_help() {
 render::SequenceReport render_run_folder(const std::filesystem::path& run_dir,
                                          const std::filesystem::path& out_dir,
                                          const RunRenderOptions& options) {
-  const auto scene_file = run_dir / "scene.resolved.yaml";
-  const auto csv_file = run_dir / "timeseries.csv";
-  if (!std::filesystem::is_regular_file(scene_file) || !std::filesystem::is_regular_file(csv_file)) {
-    throw UsageError(
-        run_dir.string() +
-        ": not a run folder (expected scene.resolved.yaml and timeseries.csv, written by shipsim run)");
-  }
-  scenes::Scene scene;
-  render::ColumnTable table;
+  RunSnapshot snapshot;
   try {
-    scene = scenes::load_scene(scene_file);
-    table = read_table(csv_file);
-  } catch (const UsageError&) {
-    throw;
-  } catch (const std::exception& error) {
+    snapshot = load_run_folder(run_dir);
+  } catch (const RunFolderError& error) {
     throw UsageError(error.what());
   }
-  render::RunHistory history = history_for(scene);
-  const engine::CanalGeometry canal(scene.config.canal);
-  render::TableFrames frames = render::frames_from_table(table, scene.config.ship.L_m);
-  history.track = std::move(frames.track);
-  history.events = read_events(run_dir / "events.json", canal);
-  render::annotate_events(frames.frames, history.events);
-
   render::Renderer renderer(options.settings);
-  renderer.set_run(history);
+  renderer.set_run(snapshot.history);
   if (!renderer.water_covers_canal() && !options.quiet) {
     std::cerr << "shipsim render: note: the water surface does not cover the canal's underwater faces; it is "
                  "drawn as a blended pass (slower)\n";
   }
   const std::vector<render::FrameState> video =
-      render::resample(frames.frames, options.sequence.fps, options.sequence.speedup);
+      render::resample(snapshot.frames, options.sequence.fps, options.sequence.speedup);
   int last_percent = -1;
   const render::ProgressFn progress = [&](int done, int total) {
     if (options.quiet || total <= 0) return;

@@ -1,6 +1,6 @@
 #pragma once
-// Rendering a run folder (written by `shipsim run`): the glue between scenes/engine/assets (geometry) and
-// render (which draws plain snapshots and never sees Bullet). Shared by `shipsim render` and `shipsim run
+// Rendering a run folder (written by `shipsim run`) with the command's options: the folder is read by
+// shipsim_core (shipsim/run_folder.hpp), drawn by render. Shared by `shipsim render` and `shipsim run
 // --render`.
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-# Tests of the shipsim command line: each runs the built executable (SHIPSIM_EXE) and checks its output and exit code.
+# Tests of the shipsim command line: each runs the built executable (SHIPSIM_EXE) and checks its output and exit code;
+# test_run_folder calls the command's library shipsim_core directly.
 add_executable(test_shipsim
   test_cli_hull.cpp
   test_cli_kappa.cpp
@@ -6,8 +7,9 @@ add_executable(test_shipsim
   test_indices.cpp
   test_cli_signals.cpp
   test_cli_kill.cpp
+  test_run_folder.cpp
 )
-target_link_libraries(test_shipsim PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_shipsim PRIVATE shipsim_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_shipsim PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
                                                 SHIPSIM_HYDRO_DATA_DIR="${CMAKE_SOURCE_DIR}/hydro/data")
 add_dependencies(test_shipsim shipsim)

@@ -1,0 +1,92 @@
+// shipsim_core's run folder -> render snapshot (shipsim/run_folder.hpp) called directly: a short run written
+// by the scenes library reads back as one frame per timeseries row with the canal, hull, track and events,
+// and a folder that is not a run folder, or has a bad events.json or an empty table, is a RunFolderError.
+#include "shipsim/run_folder.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scenes/outputs.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("shipsim_test_run_folder_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // 40 s of Matsumura's tanker (L 300 m) 0.6 B off the axis, recorded every second: 41 rows.
+    std::ofstream(dir_ / "short.yaml") << "format: 1\nname: short\ninitial:\n  offset_B: 0.6\n  speed_kn: 8\n"
+                                          "run:\n  duration_s: 40\n  time_step_s: 0.2\n  substeps: 5\n"
+                                          "outputs:\n  interval_s: 1\n";
+    const scenes::Scene scene = scenes::load_scene(dir_ / "short.yaml");
+    report_ = scenes::run_scene(scene);
+    scenes::write_run_outputs(scene, report_, dir_ / "run");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string error_of(const fs::path& run_dir) {
+    try {
+      (void)shipsim::load_run_folder(run_dir);
+    } catch (const shipsim::RunFolderError& error) {
+      return error.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+  scenes::RunReport report_;
+};
+
+TEST_F(RunFolder, ReadsOneFramePerRowWithTheCanalHullAndTrack) {
+  const shipsim::RunSnapshot snapshot = shipsim::load_run_folder(dir_ / "run");
+  ASSERT_EQ(report_.timeseries.rows.size(), 41u);
+  ASSERT_EQ(snapshot.frames.size(), 41u);
+  ASSERT_EQ(snapshot.history.track.size(), 41u);
+  EXPECT_DOUBLE_EQ(snapshot.frames.back().time_s, 40.0);
+  EXPECT_NEAR(snapshot.history.track.back().x_m, report_.timeseries.rows.back()[1], 1e-6);
+  // Banks and bed, the water strip between the banks, the axis and both limit lines; the generated hull.
+  EXPECT_EQ(snapshot.history.canal.meshes.size(), 3u);
+  EXPECT_FALSE(snapshot.history.canal.water_mesh.triangles.empty());
+  EXPECT_EQ(snapshot.history.canal.limit_lines.size(), 2u);
+  EXPECT_FALSE(snapshot.history.canal.centreline.points_xy_m.empty());
+  EXPECT_FALSE(snapshot.history.hull.mesh.triangles.empty());
+  EXPECT_DOUBLE_EQ(snapshot.history.hull.length_m, 300.0);
+  EXPECT_TRUE(snapshot.history.events.empty());
+  for (const auto& frame : snapshot.frames) EXPECT_EQ(frame.event_text, "");
+}
+
+// An event is placed at its station and offset, labelled with its kind and the detail's first clause, and
+// shown in the frames from its time for 15 s.
+TEST_F(RunFolder, EventsAreMarkedAndAnnotated) {
+  std::ofstream(dir_ / "run/events.json")
+      << R"([{"time_s": 9.5, "kind": "collision", "station_m": 100, "offset_m": 5, "detail": "hull touches; more"}])";
+  const shipsim::RunSnapshot snapshot = shipsim::load_run_folder(dir_ / "run");
+  ASSERT_EQ(snapshot.history.events.size(), 1u);
+  EXPECT_EQ(snapshot.history.events[0].label, "collision: hull touches");
+  EXPECT_EQ(snapshot.history.events[0].kind, render::EventKind::kBankContact);
+  EXPECT_EQ(snapshot.frames[9].event_text, "");  // t = 9 s
+  EXPECT_EQ(snapshot.frames[10].event_text, "collision: hull touches");
+  EXPECT_EQ(snapshot.frames[24].event_text, "collision: hull touches");
+  EXPECT_EQ(snapshot.frames[25].event_text, "");  // 15.5 s after
+}
+
+TEST_F(RunFolder, NotARunFolderBadEventsOrAnEmptyTableAreErrors) {
+  EXPECT_NE(error_of(dir_).find("not a run folder"), std::string::npos) << error_of(dir_);
+  std::ofstream(dir_ / "run/events.json") << R"({"kind": "collision"})";
+  EXPECT_NE(error_of(dir_ / "run").find("expected a JSON array of events"), std::string::npos);
+  std::ofstream(dir_ / "run/events.json") << R"([{"kind": "collision"}])";
+  EXPECT_NE(error_of(dir_ / "run").find("an event lacks"), std::string::npos);
+  fs::remove(dir_ / "run/events.json");
+  std::ofstream(dir_ / "run/timeseries.csv") << "t_s,x_m,y_m\n";
+  EXPECT_NE(error_of(dir_ / "run").find("no rows to render"), std::string::npos) << error_of(dir_ / "run");
+}
+
+}  // namespace
