@@ -85,15 +85,8 @@ std::vector<Eigen::Vector3d> support_points(const std::vector<Eigen::Vector3d>& 
 
 }  // namespace
 
-CollisionShapeKind parse_collision_shape_kind(const std::string& name) {
-  if (name == "convex-hull") return CollisionShapeKind::kConvexHull;
-  if (name == "convex-decomposition") return CollisionShapeKind::kConvexDecomposition;
-  throw std::invalid_argument("unknown collision shape '" + name +
-                              "' (expected convex-hull or convex-decomposition)");
-}
-
 const char* collision_shape_kind_name(CollisionShapeKind kind) {
-  return kind == CollisionShapeKind::kConvexHull ? "convex-hull" : "convex-decomposition";
+  return kind == CollisionShapeKind::kConvexHull ? "convex_hull" : "convex_decomposition";
 }
 
 struct HullShape::Impl {

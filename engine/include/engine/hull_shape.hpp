@@ -23,8 +23,7 @@ class btCollisionShape;
 namespace engine {
 
 enum class CollisionShapeKind { kConvexHull, kConvexDecomposition };
-// "convex-hull" | "convex-decomposition"; throws std::invalid_argument naming the accepted values.
-CollisionShapeKind parse_collision_shape_kind(const std::string& name);
+// "convex_hull" | "convex_decomposition", as scenes write ship.hull.collision_shape (scenes binds the key).
 const char* collision_shape_kind_name(CollisionShapeKind kind);
 
 struct CollisionShapeSettings {
