@@ -47,7 +47,8 @@ endif()
 # libFuzzer targets (clang only) in tests/fuzz; scripts/fuzz runs them.
 option(SHIPSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-# Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim; render <- shipsim.
+# Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim_core <- shipsim;
+# render <- shipsim_core.
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)
