@@ -71,6 +71,16 @@ std::vector<double> unwrap_heading_deg(const std::vector<double>& heading_deg) {
   return out;
 }
 
+namespace {
+
+// Room for every sample at once: growing five vectors by doubling leaves the heap in a state that slows the
+// next engine run in a loop (bench_trial's half step took 1.7x as long).
+void reserve(TrialTrack& track, std::vector<double>& heading_deg, std::size_t samples) {
+  for (auto* v : {&track.t_s, &track.x_m, &track.y_m, &track.rudder_deg, &heading_deg}) v->reserve(samples);
+}
+
+}  // namespace
+
 TrialTrack trial_track(const RunReport& report) {
   const auto& columns = report.timeseries.columns;
   const auto index = [&](const std::string& name) {
@@ -81,6 +91,7 @@ TrialTrack trial_track(const RunReport& report) {
   TrialTrack track;
   track.stop_reason = report.summary.stop_reason;
   std::vector<double> heading_deg;
+  reserve(track, heading_deg, report.timeseries.rows.size());
   for (const auto& row : report.timeseries.rows) {
     track.t_s.push_back(row[it]);
     track.x_m.push_back(row[ix]);
@@ -95,6 +106,7 @@ TrialTrack trial_track(const RunReport& report) {
 TrialTrack trial_track(const std::vector<engine::Sample>& samples) {
   TrialTrack track;
   std::vector<double> heading_deg;
+  reserve(track, heading_deg, samples.size());
   for (const engine::Sample& s : samples) {
     track.t_s.push_back(s.time_s);
     track.x_m.push_back(s.x_m);
