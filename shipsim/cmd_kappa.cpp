@@ -81,27 +81,28 @@ hydro::KatoShipType parse_ship_type(const std::string& text) {
                    "'");
 }
 
-// The particulars' options, each with its input and its CSV column (hydro::kappa_input_column); --GM is
-// the command's own (the roll period), never an estimator's input.
+// The particulars' options, each with the estimator's input it gives; --GM is the command's own (the roll
+// period), never an estimator's input.
 struct Field {
   const char* option;
   std::optional<hydro::KappaInput> input;
-  const char* column;
+  // The fleet table's column that supplies it instead.
+  const char* column() const { return input ? hydro::kappa_input_column(*input) : "GM_m"; }
 };
 const std::array<Field, hydro::kKappaInputCount + 1> kFields = {{
-    {"L", hydro::KappaInput::kLength, "L_m"},
-    {"B", hydro::KappaInput::kBreadth, "B_m"},
-    {"D", hydro::KappaInput::kDepth, "D_m"},
-    {"d", hydro::KappaInput::kDraft, "d_m"},
-    {"Cb", hydro::KappaInput::kBlockCoefficient, "Cb"},
-    {"Cw", hydro::KappaInput::kWaterplaneCoefficient, "Cw"},
-    {"Cm", hydro::KappaInput::kMidshipCoefficient, "Cm"},
-    {"test-d", hydro::KappaInput::kTestDraft, "test_d_m"},
-    {"hull-kappa-over-B-sq", hydro::KappaInput::kHullKappaOverBSq, "hull_kappa_over_B_sq"},
-    {"super-kappa-over-B-sq", hydro::KappaInput::kSuperKappaOverBSq, "super_kappa_over_B_sq"},
-    {"Cu", hydro::KappaInput::kUpperDeckAreaCoefficient, "Cu"},
-    {"A", hydro::KappaInput::kSuperstructureAreaM2, "A_m2"},
-    {"GM", std::nullopt, "GM_m"},
+    {"L", hydro::KappaInput::kLength},
+    {"B", hydro::KappaInput::kBreadth},
+    {"D", hydro::KappaInput::kDepth},
+    {"d", hydro::KappaInput::kDraft},
+    {"Cb", hydro::KappaInput::kBlockCoefficient},
+    {"Cw", hydro::KappaInput::kWaterplaneCoefficient},
+    {"Cm", hydro::KappaInput::kMidshipCoefficient},
+    {"test-d", hydro::KappaInput::kTestDraft},
+    {"hull-kappa-over-B-sq", hydro::KappaInput::kHullKappaOverBSq},
+    {"super-kappa-over-B-sq", hydro::KappaInput::kSuperKappaOverBSq},
+    {"Cu", hydro::KappaInput::kUpperDeckAreaCoefficient},
+    {"A", hydro::KappaInput::kSuperstructureAreaM2},
+    {"GM", std::nullopt},
 }};
 
 const char* option_of(hydro::KappaInput input) {
@@ -268,7 +269,7 @@ int run_kappa(const std::vector<std::string>& arguments) {
     for (const auto& field : kFields) {
       if (args.has(field.option)) {
         throw UsageError(std::string("option --") + field.option +
-                         " cannot be combined with --csv (the table's column " + field.column +
+                         " cannot be combined with --csv (the table's column " + field.column() +
                          " supplies it)");
       }
     }

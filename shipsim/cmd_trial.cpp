@@ -81,7 +81,7 @@ Json stopping_json(const scenes::StoppingTrial& trial, double L) {
                          {"time_to_stop_s", trial.reference_1dof.time_s}};
   j["instant_reversal_closed_form"] = {{"head_reach_m", trial.instant_reversal.head_reach_m},
                                        {"time_to_stop_s", trial.instant_reversal.time_s}};
-  j["extended_limit_L"] = 20;
+  j["extended_limit_L"] = static_cast<int>(scenes::kTrackReachExtendedLimit_L);  // an integer in the JSON
   return j;
 }
 
