@@ -38,7 +38,8 @@ enum class KappaInput {
   kUpperDeckAreaCoefficient,  // C_u (Kato)
   kSuperstructureAreaM2,      // A, lateral projected area of the superstructures (m^2; Kato, 0 when absent)
 };
-inline constexpr std::size_t kKappaInputCount = 12;
+inline constexpr std::size_t kKappaInputCount =
+    static_cast<std::size_t>(KappaInput::kSuperstructureAreaM2) + 1;
 // The fleet table's column of each input: "L_m", "B_m", "D_m", "d_m", "Cb", "Cw", "Cm", "test_d_m",
 // "hull_kappa_over_B_sq", "super_kappa_over_B_sq", "Cu", "A_m2".
 const char* kappa_input_column(KappaInput input);
