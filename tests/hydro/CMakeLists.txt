@@ -4,6 +4,7 @@ add_executable(test_hydro
   test_derivatives.cpp
   test_force_model.cpp
   test_kappa.cpp
+  test_kappa_fleet.cpp
   test_nasu_hull.cpp
   test_nomoto.cpp
   test_reference_integrator.cpp
