@@ -11,6 +11,7 @@ add_library(scenes STATIC
   src/progress.cpp
   src/outputs.cpp
   src/trial.cpp
+  src/timeseries.cpp
 )
 target_include_directories(scenes PUBLIC include)
 target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

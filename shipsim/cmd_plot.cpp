@@ -12,6 +12,7 @@
 #include "render/image.hpp"
 #include "render/plot.hpp"
 #include "scenes/scene.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace {
 
@@ -44,11 +45,17 @@ LoadedRun load_run(const std::filesystem::path& dir, const std::optional<std::st
   // file, line and column.
   try {
     const hydro::CsvTable table = hydro::CsvTable::read_file(csv_file.string());
-    const std::size_t t = table.require_column("t_s"), x = table.require_column("x_m"),
-                      y = table.require_column("y_m");
-    // Optional columns, converted from the file's degrees to SI.
-    const auto heading = table.find_column("heading_deg"), v = table.find_column("v_m_s");
-    const auto r = table.find_column("r_deg_s"), rudder = table.find_column("rudder_deg");
+    // Column names from the time-series table (scenes/timeseries.hpp).
+    using scenes::Quantity;
+    const auto name = [](Quantity q) { return std::string(scenes::column_name(q)); };
+    const std::size_t t = table.require_column(name(Quantity::kTime)),
+                      x = table.require_column(name(Quantity::kX)),
+                      y = table.require_column(name(Quantity::kY));
+    // Optional columns (a reference run has no z or roll; these four it has), converted from degrees to SI.
+    const auto heading = table.find_column(name(Quantity::kHeading)),
+               v = table.find_column(name(Quantity::kSway));
+    const auto r = table.find_column(name(Quantity::kYawRate)),
+               rudder = table.find_column(name(Quantity::kRudder));
     const double deg = kPi / 180.0;
     for (std::size_t i = 0; i < table.row_count(); ++i) {
       p.t_s.push_back(table.number(i, t));

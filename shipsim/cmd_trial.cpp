@@ -41,12 +41,12 @@ struct Track {
 Track run_track(const std::filesystem::path& file, std::vector<scenes::Override> overrides) {
   const scenes::Scene scene = scenes::load_scene(file, overrides);
   const scenes::RunReport report = scenes::run_scene(scene);
-  const auto& columns = report.timeseries.columns;
-  const auto index = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-  };
-  const std::size_t it = index("t_s"), ix = index("x_m"), iy = index("y_m"), ih = index("heading_deg"),
-                    ir = index("rudder_deg");
+  // Checked look-ups: a run without one of these columns is an error naming it.
+  using scenes::Quantity;
+  const scenes::TimeSeries& series = report.timeseries;
+  const std::size_t it = series.column(Quantity::kTime), ix = series.column(Quantity::kX),
+                    iy = series.column(Quantity::kY), ih = series.column(Quantity::kHeading),
+                    ir = series.column(Quantity::kRudder);
   Track track;
   track.stop_reason = report.summary.stop_reason;
   double unwrap_deg = 0, previous_deg = 0;

@@ -30,8 +30,33 @@ std::string_view kind_words(EventKind kind) {
 
 }  // namespace
 
+const std::vector<std::string_view>& recognised_columns() {
+  static const std::vector<std::string_view> names = {"t_s",
+                                                      "x_m",
+                                                      "y_m",
+                                                      "z_m",
+                                                      "roll_deg",
+                                                      "pitch_deg",
+                                                      "heading_deg",
+                                                      "u_m_s",
+                                                      "v_m_s",
+                                                      "rudder_deg",
+                                                      "offset_B",
+                                                      "ukc_m",
+                                                      "port_clearance_m",
+                                                      "starboard_clearance_m",
+                                                      "wall_force_N",
+                                                      "rudder_force_N"};
+  return names;
+}
+
 TableFrames frames_from_table(const ColumnTable& table, double ship_length_m) {
   auto find = [&](std::string_view name) -> std::optional<std::size_t> {
+    // Only the listed names are read (tests check them against shipsim's time-series table).
+    const auto& known = recognised_columns();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw std::logic_error("render: column '" + std::string(name) + "' is not in recognised_columns()");
+    }
     const auto it = std::find(table.columns.begin(), table.columns.end(), name);
     if (it == table.columns.end()) return std::nullopt;
     return static_cast<std::size_t>(it - table.columns.begin());

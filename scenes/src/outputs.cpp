@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "scenes/sweep.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
 
@@ -24,6 +25,37 @@ std::string timeseries_csv(const TimeSeries& timeseries) {
     text += "\n";
   }
   return text;
+}
+
+std::string outputs_markdown() {
+  std::string md =
+      "# Run outputs\n\n"
+      "<!-- Generated from scenes/src/timeseries.cpp and scenes/src/runner.cpp (scenes::outputs_markdown); "
+      "test_scenes checks it is fresh: run it with SHIPSIM_UPDATE_DOCS=1 to rewrite this file. -->\n\n"
+      "`shipsim run SCENE --out DIR` writes `timeseries.csv`, `events.json`, `summary.json` and "
+      "`scene.resolved.yaml` (scenes/include/scenes/outputs.hpp).\n\n"
+      "## timeseries.csv\n\n"
+      "One row per `outputs.interval_s`; every column name carries its unit. A cell that is not a finite "
+      "number is empty. Frames: *earth* x along the canal, y to starboard, z down (water surface z = 0); "
+      "*canal* along and across the local canal axis; *body (manoeuvring axes)* origin at G, x forward and "
+      "y starboard in the horizontal plane (rotated by the heading only), z down. The reference integrator "
+      "(`run.engine: reference`) writes the columns marked in its column, in the same order.\n\n"
+      "| column | unit | frame | bullet | reference | meaning |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
+  for (const ColumnSpec& c : timeseries_columns()) {
+    md += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.frame) +
+          " | yes | " + (c.reference != nullptr ? "yes" : "-") + " | " + std::string(c.description) + " |\n";
+  }
+  md +=
+      "\n## summary.json\n\n"
+      "One object, in this order (units in the names; results.csv of a sweep holds the same numbers).\n\n"
+      "| field | unit | meaning |\n"
+      "| --- | --- | --- |\n";
+  for (const SummaryField& f : summary_fields()) {
+    md += "| `" + std::string(f.name) + "` | " + std::string(f.unit) + " | " + std::string(f.description) +
+          " |\n";
+  }
+  return md;
 }
 
 void write_run_outputs(const Scene& scene, const RunReport& report, const std::filesystem::path& out_dir) {

@@ -75,21 +75,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   s.grounding = s.min_ukc_m <= 0;
   s.min_bank_clearance_m = std::numeric_limits<double>::infinity();
 
-  if (options.record_timeseries) {
-    report.timeseries.columns = {"t_s",
-                                 "x_m",
-                                 "y_m",
-                                 "offset_B",
-                                 "heading_deg",
-                                 "u_m_s",
-                                 "v_m_s",
-                                 "r_deg_s",
-                                 "rudder_deg",
-                                 "wall_force_N",
-                                 "wall_moment_N_m",
-                                 "port_clearance_m",
-                                 "starboard_clearance_m"};
-  }
+  if (options.record_timeseries) report.timeseries.columns = reference_column_names();
   double collision_time_s = -1;
   const auto& trajectory = result.trajectory;
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
@@ -110,10 +96,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
     s.max_abs_rudder_deg = std::max(s.max_abs_rudder_deg, std::abs(rad_to_deg(p.rudder_rad)));
     const bool last = i + 1 == trajectory.size();
     if (options.record_timeseries && output_every > 0 && (i % output_every == 0 || last)) {
-      report.timeseries.rows.push_back({p.t_s, p.x_m, p.y_m, p.y_m / B, rad_to_deg(p.heading_rad),
-                                        p.surge_m_s, p.sway_m_s, rad_to_deg(p.yaw_rate_rad_s),
-                                        rad_to_deg(p.rudder_rad), p.wall_force_N, p.wall_moment_N_m, port_m,
-                                        starboard_m});
+      report.timeseries.rows.push_back(reference_row({&p, B, port_m, starboard_m}));
     }
   }
   s.collision = collision_time_s >= 0;
@@ -208,64 +191,12 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
     report.events.push_back(
         {f.time_s, failure.reason, f.last_good.station_m, f.last_good.offset_m, failure_text(failure)});
   }
-  if (options.record_timeseries) {
-    report.timeseries.columns = {"t_s",
-                                 "x_m",
-                                 "y_m",
-                                 "z_m",
-                                 "station_m",
-                                 "offset_m",
-                                 "offset_B",
-                                 "heading_deg",
-                                 "heading_rel_axis_deg",
-                                 "roll_deg",
-                                 "pitch_deg",
-                                 "u_m_s",
-                                 "v_m_s",
-                                 "w_m_s",
-                                 "p_deg_s",
-                                 "q_deg_s",
-                                 "r_deg_s",
-                                 "rudder_deg",
-                                 "rudder_command_deg",
-                                 "wall_force_N",
-                                 "wall_moment_N_m",
-                                 "rudder_force_N",
-                                 "squat_sinkage_m",
-                                 "ukc_m",
-                                 "port_clearance_m",
-                                 "starboard_clearance_m"};
-  }
+  if (options.record_timeseries) report.timeseries.columns = bullet_column_names();
   for (const auto& p : result.samples) {
     s.max_abs_rudder_deg = std::max(s.max_abs_rudder_deg, std::abs(rad_to_deg(p.rudder_rad)));
     s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad_to_deg(p.roll_rad)));
     if (!options.record_timeseries) continue;
-    report.timeseries.rows.push_back({p.time_s,
-                                      p.x_m,
-                                      p.y_m,
-                                      p.z_m,
-                                      p.station_m,
-                                      p.offset_m,
-                                      p.offset_over_B,
-                                      rad_to_deg(p.heading_rad),
-                                      rad_to_deg(p.heading_rel_axis_rad),
-                                      rad_to_deg(p.roll_rad),
-                                      rad_to_deg(p.pitch_rad),
-                                      p.u_m_s,
-                                      p.v_m_s,
-                                      p.w_m_s,
-                                      rad_to_deg(p.p_rad_s),
-                                      rad_to_deg(p.q_rad_s),
-                                      rad_to_deg(p.r_rad_s),
-                                      rad_to_deg(p.rudder_rad),
-                                      rad_to_deg(p.rudder_command_rad),
-                                      p.wall.fy_N,
-                                      p.wall.mz_N_m,
-                                      p.rudder.fy_N,
-                                      p.squat_sinkage_m,
-                                      p.ukc_m,
-                                      p.port_clearance_m,
-                                      p.starboard_clearance_m});
+    report.timeseries.rows.push_back(bullet_row(p));
   }
   if (result.samples.empty()) s.max_abs_roll_deg = std::numeric_limits<double>::quiet_NaN();
   wall_flag_warnings(r.wall_flags, report.warnings);
@@ -350,6 +281,42 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
                                                             : run_bullet_engine(scene, options);
   report.warnings.insert(report.warnings.begin(), scene.warnings.begin(), scene.warnings.end());
   return report;
+}
+
+const std::vector<SummaryField>& summary_fields() {
+  static const std::vector<SummaryField> fields = {
+      {"scene", "-", "the scene's name"},
+      {"scene_file", "-", "the scene file as named in messages"},
+      {"engine", "-", "the integrator that ran it: `bullet` or `reference` (run.engine)"},
+      {"status", "-",
+       "`ok` (a stop condition ended the run), `failed` (a numerical guard tripped) or `interrupted`"},
+      {"failure", "-",
+       "only when failed: reason, quantity, step, time_s, value, bound, detail and last_good_state "
+       "(t_s, x_m, y_m, z_m, station_m, offset_m, heading_deg, heading_rel_axis_deg, roll_deg, pitch_deg, "
+       "u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s, rudder_deg); a non-finite value is the string "
+       "`nan`, `inf` or `-inf`"},
+      {"stop_reason", "-", "why the run ended (the stop reasons below)"},
+      {"duration_s", "s", "simulated time at the stop"},
+      {"stop_station_m", "m", "station of G at the stop"},
+      {"stop_offset_m", "m", "offset of G from the axis at the stop, starboard +"},
+      {"stop_heading_deg", "deg", "heading relative to the canal axis at the stop"},
+      {"max_sway_m", "m", "Matsumura's maximum sway: max abs(y - y0) from the initial track"},
+      {"x0_m", "m", "distance from the start where the maximum sway occurs"},
+      {"x0_over_L", "L", "x0 in ship lengths"},
+      {"sway_band_m", "m", "max y - min y over the run"},
+      {"steering_percent", "%", "share of the time up to x0 with the rudder applied"},
+      {"max_abs_rudder_deg", "deg", "largest rudder angle"},
+      {"max_abs_roll_deg", "deg", "largest roll angle; null for the reference engine (no roll)"},
+      {"min_ukc_m", "m",
+       "smallest under-keel clearance (reference: static, depth - draft); null when not computed"},
+      {"min_bank_clearance_m", "m", "smallest hull-to-bank clearance; null when not finite"},
+      {"limit_line_crossed", "-", "true when abs(y) > b/2 - B was reached"},
+      {"collision", "-", "true when the hull touched a bank"},
+      {"grounding", "-", "true when the hull touched the bed"},
+      {"event_count", "-", "the number of events in events.json"},
+      {"warnings", "-", "model-range notes (e.g. the wall table extrapolated) and mesh import findings"},
+  };
+  return fields;
 }
 
 const std::vector<std::string>& summary_columns() {

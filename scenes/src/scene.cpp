@@ -10,6 +10,7 @@
 #include "assets/hull_generator.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
 
@@ -604,7 +605,7 @@ Scene finish(Document document) {
 }  // namespace
 
 double estimated_timeseries_bytes(double duration_s, double interval_s) {
-  return (std::floor(duration_s / interval_s) + 2) * 26 * 16;
+  return (std::floor(duration_s / interval_s) + 2) * static_cast<double>(timeseries_column_count()) * 16;
 }
 
 Scene load_scene(const std::filesystem::path& path, const std::vector<Override>& overrides) {

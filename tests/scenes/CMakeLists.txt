@@ -8,8 +8,10 @@ add_executable(test_scenes
   test_cli.cpp
   test_mesh_hull.cpp
   test_outcome.cpp
+  test_timeseries.cpp
 )
-target_link_libraries(test_scenes PRIVATE scenes nlohmann_json::nlohmann_json GTest::gtest_main)
+# render: test_timeseries checks the columns render reads against the table.
+target_link_libraries(test_scenes PRIVATE scenes render nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_scenes PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
                                                SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_scenes shipsim)

@@ -28,6 +28,9 @@ struct TableFrames {
 // clearance is NaN (its HUD line is hidden). Other columns are ignored. Throws std::invalid_argument naming a
 // missing required column or a row of the wrong length.
 TableFrames frames_from_table(const ColumnTable& table, double ship_length_m);
+// The column names frames_from_table reads (above), each a column of shipsim's time-series table
+// (scenes/timeseries.hpp; render cannot see it, test_render checks the names against it).
+const std::vector<std::string_view>& recognised_columns();
 
 // shipsim's event names (events.json "kind"): "collision" -> kBankContact, "grounding" -> kGrounding,
 // "limit_line" -> kLimitLineCrossed, anything else -> kOther.

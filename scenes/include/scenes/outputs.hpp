@@ -22,6 +22,11 @@ namespace scenes {
 // a non-finite value is an empty cell.
 std::string timeseries_csv(const TimeSeries& timeseries);
 
+// docs/timeseries.md: the columns of timeseries.csv (name, unit, frame, meaning; which engine writes them),
+// the fields of summary.json and events.json, generated from their tables (a test keeps the file in sync;
+// SHIPSIM_UPDATE_DOCS=1 when running it rewrites the file).
+std::string outputs_markdown();
+
 // Writes the whole output folder (created when missing). Throws std::runtime_error on an I/O failure.
 void write_run_outputs(const Scene& scene, const RunReport& report, const std::filesystem::path& out_dir);
 

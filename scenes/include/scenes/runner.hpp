@@ -10,18 +10,14 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/recorder.hpp"
 #include "scenes/scene.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
-
-// Samples at the recorder's spacing; every column name carries its unit ("t_s", "heading_deg").
-struct TimeSeries {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
 
 // Something that happened during a run.
 struct RunEvent {
@@ -105,6 +101,15 @@ std::string failure_text(const RunFailure& failure);
 nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene);
 // The events as a JSON array; a failed run's fault event also carries "failure" (as in summary_json).
 nlohmann::ordered_json events_json(const RunReport& report);
+
+// One field of summary.json, for docs/timeseries.md (a test checks summary_json writes exactly these, in
+// this order; "failure" only when failed).
+struct SummaryField {
+  std::string_view name;  // the JSON key, unit in the name
+  std::string_view unit;
+  std::string_view description;
+};
+const std::vector<SummaryField>& summary_fields();
 
 // The summary's columns in results.csv order, and one case's values formatted for it (fixed precision, so
 // results are byte-identical however the sweep was split).

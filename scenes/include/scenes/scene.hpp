@@ -43,8 +43,8 @@ Scene parse_scene(const std::string& text, const std::string& source_name,
                   const std::filesystem::path& directory, const std::vector<Override>& overrides = {});
 
 // The size of the time series `shipsim run` writes for a run of duration_s sampled every interval_s, as
-// run.limits.max_output_MiB checks it: rows (duration_s / interval_s + 2) x 26 columns (the Bullet engine's)
-// x 16 bytes per cell (bytes).
+// run.limits.max_output_MiB checks it: rows (duration_s / interval_s + 2) x the Bullet engine's columns
+// (timeseries_column_count()) x 16 bytes per cell (bytes).
 double estimated_timeseries_bytes(double duration_s, double interval_s);
 
 // The resolved scene as YAML text (every default filled in, a header comment naming the source). Paths to

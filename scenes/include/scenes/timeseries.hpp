@@ -1,0 +1,98 @@
+#pragma once
+// The time series' columns in one table: name (with its unit), unit, frame, meaning and the getter from the
+// engine's recorded sample. The runner fills RunReport::timeseries from it, outputs.cpp writes
+// timeseries.csv from it, docs/timeseries.md is generated from it (a test keeps them in sync), and readers
+// look columns up through it: a column that is not in the table, or not in a series, is an error naming it.
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/recorder.hpp"
+#include "hydro/reference_integrator.hpp"
+
+namespace scenes {
+
+// Every quantity timeseries.csv can hold, in the Bullet engine's column order.
+enum class Quantity {
+  kTime,
+  kX,
+  kY,
+  kZ,
+  kStation,
+  kOffset,
+  kOffsetOverB,
+  kHeading,
+  kHeadingRelAxis,
+  kRoll,
+  kPitch,
+  kSurge,
+  kSway,
+  kHeave,
+  kRollRate,
+  kPitchRate,
+  kYawRate,
+  kRudder,
+  kRudderCommand,
+  kWallForce,
+  kWallMoment,
+  kRudderForce,
+  kSquatSinkage,
+  kUkc,
+  kPortClearance,
+  kStarboardClearance,
+};
+
+// One reference-integrator state with what its columns need beside it.
+struct ReferencePoint {
+  const hydro::TrajectorySample* sample = nullptr;
+  double breadth_m = 0;              // B (m)
+  double port_clearance_m = 0;       // box hull to the port wall (m)
+  double starboard_clearance_m = 0;  // box hull to the starboard wall (m)
+};
+
+// One column of timeseries.csv.
+struct ColumnSpec {
+  Quantity quantity;
+  std::string_view name;                       // the CSV header, unit in the name: "heading_deg"
+  std::string_view unit;                       // "deg", "m", "m/s", "N", "-"
+  std::string_view frame;                      // the frame or reference it is expressed in
+  std::string_view description;                // one sentence for docs/timeseries.md
+  double (*bullet)(const engine::Sample&);     // the Bullet engine's value (in the column's unit)
+  double (*reference)(const ReferencePoint&);  // the reference integrator's; nullptr: not written by it
+};
+
+// Every column, in the Bullet engine's order (the reference integrator writes those with a `reference`
+// getter, in the same order).
+std::span<const ColumnSpec> timeseries_columns();
+// The spec of a quantity, and its column name.
+const ColumnSpec& column_spec(Quantity quantity);
+std::string_view column_name(Quantity quantity);
+// The spec of a column name; throws std::invalid_argument naming it when the table has no such column.
+const ColumnSpec& column_spec(std::string_view name);
+// The number of columns the Bullet engine writes (the widest time series).
+std::size_t timeseries_column_count();
+
+// Samples at the recorder's spacing: a header of column names (units in the names) and rows of the same
+// width.
+struct TimeSeries {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  // The index of a column; throws std::invalid_argument naming the column when the series has none (a
+  // reference run has no z_m, say) or the table knows no such name.
+  std::size_t column(Quantity quantity) const;
+  std::size_t column(std::string_view name) const;
+  // Every row's value of a column (as column()).
+  std::vector<double> values(Quantity quantity) const;
+};
+
+// The header and one row of the time series of each engine, from the table.
+std::vector<std::string> bullet_column_names();
+std::vector<double> bullet_row(const engine::Sample& sample);
+std::vector<std::string> reference_column_names();
+std::vector<double> reference_row(const ReferencePoint& point);
+
+}  // namespace scenes

@@ -1,0 +1,171 @@
+#include "scenes/timeseries.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <stdexcept>
+
+#include "hydro/units.hpp"
+
+namespace scenes {
+
+namespace {
+
+using hydro::rad_to_deg;
+
+// The table: one row per column, in the Bullet engine's order.
+constexpr ColumnSpec kColumns[] = {
+    {Quantity::kTime, "t_s", "s", "-", "simulated time", [](const engine::Sample& p) { return p.time_s; },
+     [](const ReferencePoint& r) { return r.sample->t_s; }},
+    {Quantity::kX, "x_m", "m", "earth", "earth x of G (reference: along the axis from the start station)",
+     [](const engine::Sample& p) { return p.x_m; }, [](const ReferencePoint& r) { return r.sample->x_m; }},
+    {Quantity::kY, "y_m", "m", "earth", "earth y of G, to starboard of x (reference: from the axis)",
+     [](const engine::Sample& p) { return p.y_m; }, [](const ReferencePoint& r) { return r.sample->y_m; }},
+    {Quantity::kZ, "z_m", "m", "earth", "earth z of G, down from the still-water plane",
+     [](const engine::Sample& p) { return p.z_m; }, nullptr},
+    {Quantity::kStation, "station_m", "m", "canal", "distance of G along the canal axis",
+     [](const engine::Sample& p) { return p.station_m; }, nullptr},
+    {Quantity::kOffset, "offset_m", "m", "canal", "offset of G from the canal axis, starboard +",
+     [](const engine::Sample& p) { return p.offset_m; }, nullptr},
+    {Quantity::kOffsetOverB, "offset_B", "B", "canal", "offset of G from the canal axis in ship breadths",
+     [](const engine::Sample& p) { return p.offset_over_B; },
+     [](const ReferencePoint& r) { return r.sample->y_m / r.breadth_m; }},
+    {Quantity::kHeading, "heading_deg", "deg", "earth",
+     "heading, + bow to starboard (reference: relative to the axis)",
+     [](const engine::Sample& p) { return rad_to_deg(p.heading_rad); },
+     [](const ReferencePoint& r) { return rad_to_deg(r.sample->heading_rad); }},
+    {Quantity::kHeadingRelAxis, "heading_rel_axis_deg", "deg", "canal",
+     "heading relative to the local canal axis, + bow to starboard",
+     [](const engine::Sample& p) { return rad_to_deg(p.heading_rel_axis_rad); }, nullptr},
+    {Quantity::kRoll, "roll_deg", "deg", "earth", "roll angle (ZYX Euler), + starboard down",
+     [](const engine::Sample& p) { return rad_to_deg(p.roll_rad); }, nullptr},
+    {Quantity::kPitch, "pitch_deg", "deg", "earth", "pitch angle (ZYX Euler), + bow up",
+     [](const engine::Sample& p) { return rad_to_deg(p.pitch_rad); }, nullptr},
+    {Quantity::kSurge, "u_m_s", "m/s", "body (manoeuvring axes)", "surge velocity, forward +",
+     [](const engine::Sample& p) { return p.u_m_s; },
+     [](const ReferencePoint& r) { return r.sample->surge_m_s; }},
+    {Quantity::kSway, "v_m_s", "m/s", "body (manoeuvring axes)", "sway velocity, starboard +",
+     [](const engine::Sample& p) { return p.v_m_s; },
+     [](const ReferencePoint& r) { return r.sample->sway_m_s; }},
+    {Quantity::kHeave, "w_m_s", "m/s", "body (manoeuvring axes)", "heave velocity, vertical, + down",
+     [](const engine::Sample& p) { return p.w_m_s; }, nullptr},
+    {Quantity::kRollRate, "p_deg_s", "deg/s", "body (manoeuvring axes)",
+     "roll rate about the horizontal x axis", [](const engine::Sample& p) { return rad_to_deg(p.p_rad_s); },
+     nullptr},
+    {Quantity::kPitchRate, "q_deg_s", "deg/s", "body (manoeuvring axes)",
+     "pitch rate about the horizontal y axis", [](const engine::Sample& p) { return rad_to_deg(p.q_rad_s); },
+     nullptr},
+    {Quantity::kYawRate, "r_deg_s", "deg/s", "body (manoeuvring axes)",
+     "yaw rate about the vertical, + bow to starboard",
+     [](const engine::Sample& p) { return rad_to_deg(p.r_rad_s); },
+     [](const ReferencePoint& r) { return rad_to_deg(r.sample->yaw_rate_rad_s); }},
+    {Quantity::kRudder, "rudder_deg", "deg", "body", "actual rudder angle, + turns the bow to starboard",
+     [](const engine::Sample& p) { return rad_to_deg(p.rudder_rad); },
+     [](const ReferencePoint& r) { return rad_to_deg(r.sample->rudder_rad); }},
+    {Quantity::kRudderCommand, "rudder_command_deg", "deg", "body", "the controller's rudder command",
+     [](const engine::Sample& p) { return rad_to_deg(p.rudder_command_rad); }, nullptr},
+    {Quantity::kWallForce, "wall_force_N", "N", "body (manoeuvring axes)",
+     "bank (side-wall) effect: sway force, starboard +", [](const engine::Sample& p) { return p.wall.fy_N; },
+     [](const ReferencePoint& r) { return r.sample->wall_force_N; }},
+    {Quantity::kWallMoment, "wall_moment_N_m", "N m", "body (manoeuvring axes)",
+     "bank (side-wall) effect: yaw moment, + bow to starboard",
+     [](const engine::Sample& p) { return p.wall.mz_N_m; },
+     [](const ReferencePoint& r) { return r.sample->wall_moment_N_m; }},
+    {Quantity::kRudderForce, "rudder_force_N", "N", "body (manoeuvring axes)",
+     "rudder side force at the rudder's centre, starboard +",
+     [](const engine::Sample& p) { return p.rudder.fy_N; }, nullptr},
+    {Quantity::kSquatSinkage, "squat_sinkage_m", "m", "-", "predicted midship squat sinkage, + down",
+     [](const engine::Sample& p) { return p.squat_sinkage_m; }, nullptr},
+    {Quantity::kUkc, "ukc_m", "m", "-",
+     "under-keel clearance of the actual pose: bed depth minus the deepest keel point",
+     [](const engine::Sample& p) { return p.ukc_m; }, nullptr},
+    {Quantity::kPortClearance, "port_clearance_m", "m", "-",
+     "hull to the port bank (reference: a box hull to the port wall); empty when there is nothing to measure "
+     "against",
+     [](const engine::Sample& p) { return p.port_clearance_m; },
+     [](const ReferencePoint& r) { return r.port_clearance_m; }},
+    {Quantity::kStarboardClearance, "starboard_clearance_m", "m", "-",
+     "hull to the starboard bank (reference: a box hull to the starboard wall); empty when there is nothing "
+     "to measure against",
+     [](const engine::Sample& p) { return p.starboard_clearance_m; },
+     [](const ReferencePoint& r) { return r.starboard_clearance_m; }},
+};
+
+std::string known_names() {
+  std::string names;
+  for (const ColumnSpec& spec : kColumns) names += (names.empty() ? "" : ", ") + std::string(spec.name);
+  return names;
+}
+
+}  // namespace
+
+std::span<const ColumnSpec> timeseries_columns() { return kColumns; }
+
+const ColumnSpec& column_spec(Quantity quantity) {
+  const auto index = static_cast<std::size_t>(quantity);
+  if (index >= std::size(kColumns) || kColumns[index].quantity != quantity) {
+    throw std::logic_error("scenes: the time-series table is out of order");
+  }
+  return kColumns[index];
+}
+
+std::string_view column_name(Quantity quantity) { return column_spec(quantity).name; }
+
+const ColumnSpec& column_spec(std::string_view name) {
+  for (const ColumnSpec& spec : kColumns) {
+    if (spec.name == name) return spec;
+  }
+  throw std::invalid_argument("time series: no column '" + std::string(name) + "' (the columns are " +
+                              known_names() + ")");
+}
+
+std::size_t timeseries_column_count() { return std::size(kColumns); }
+
+std::size_t TimeSeries::column(Quantity quantity) const { return column(column_name(quantity)); }
+
+std::size_t TimeSeries::column(std::string_view name) const {
+  const ColumnSpec& spec = column_spec(name);
+  const auto it = std::find(columns.begin(), columns.end(), spec.name);
+  if (it == columns.end()) {
+    throw std::invalid_argument("time series: this run has no column '" + std::string(name) + "'");
+  }
+  return static_cast<std::size_t>(it - columns.begin());
+}
+
+std::vector<double> TimeSeries::values(Quantity quantity) const {
+  const std::size_t index = column(quantity);
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& row : rows) out.push_back(row.at(index));
+  return out;
+}
+
+std::vector<std::string> bullet_column_names() {
+  std::vector<std::string> names;
+  for (const ColumnSpec& spec : kColumns) names.emplace_back(spec.name);
+  return names;
+}
+
+std::vector<double> bullet_row(const engine::Sample& sample) {
+  std::vector<double> row;
+  row.reserve(std::size(kColumns));
+  for (const ColumnSpec& spec : kColumns) row.push_back(spec.bullet(sample));
+  return row;
+}
+
+std::vector<std::string> reference_column_names() {
+  std::vector<std::string> names;
+  for (const ColumnSpec& spec : kColumns) {
+    if (spec.reference != nullptr) names.emplace_back(spec.name);
+  }
+  return names;
+}
+
+std::vector<double> reference_row(const ReferencePoint& point) {
+  std::vector<double> row;
+  for (const ColumnSpec& spec : kColumns) {
+    if (spec.reference != nullptr) row.push_back(spec.reference(point));
+  }
+  return row;
+}
+
+}  // namespace scenes

@@ -1,0 +1,104 @@
+// The time-series column table (scenes/timeseries.hpp): it is what the runner writes and what readers look
+// up, checked (a missing column is an error naming it); docs/timeseries.md is generated from it and from the
+// summary fields, and kept fresh here (SHIPSIM_UPDATE_DOCS=1 rewrites it).
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "render/run_table.hpp"
+#include "scenes/outputs.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+#include "scenes/timeseries.hpp"
+#include "scenes_test_support.hpp"
+
+namespace {
+
+using scenes::Quantity;
+
+scenes::Scene scene_from(const std::string& text) { return scenes::parse_scene(text, "t.yaml", "."); }
+
+TEST(Timeseries, TableIsInQuantityOrderWithUniqueNamesAndUnits) {
+  std::set<std::string> names;
+  std::size_t index = 0;
+  for (const scenes::ColumnSpec& spec : scenes::timeseries_columns()) {
+    EXPECT_EQ(static_cast<std::size_t>(spec.quantity), index++) << spec.name;
+    EXPECT_TRUE(names.insert(std::string(spec.name)).second) << "repeated column " << spec.name;
+    EXPECT_FALSE(spec.unit.empty()) << spec.name;
+    EXPECT_FALSE(spec.frame.empty()) << spec.name;
+    EXPECT_FALSE(spec.description.empty()) << spec.name;
+    EXPECT_NE(spec.bullet, nullptr) << spec.name;
+    EXPECT_EQ(&scenes::column_spec(spec.quantity), &spec);
+    EXPECT_EQ(&scenes::column_spec(spec.name), &spec);
+  }
+  EXPECT_EQ(scenes::timeseries_column_count(), index);
+  EXPECT_EQ(scenes::column_name(Quantity::kHeading), "heading_deg");
+}
+
+// A name the table does not know is an error naming it (never index -1 or column 0).
+TEST(Timeseries, UnknownOrMissingColumnIsAnErrorNamingIt) {
+  try {
+    scenes::column_spec("heading_rad");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'heading_rad'"), std::string::npos) << e.what();
+  }
+  scenes::TimeSeries reference;
+  reference.columns = scenes::reference_column_names();
+  EXPECT_EQ(reference.column(Quantity::kTime), 0u);
+  try {
+    (void)reference.column(Quantity::kZ);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'z_m'"), std::string::npos) << e.what();
+  }
+}
+
+// Both engines write their headers from the table; the reference's is the Bullet's in order, minus the
+// quantities it does not integrate. The run-size estimate counts the table's columns.
+TEST(Timeseries, RunsWriteTheTablesColumns) {
+  const scenes::Scene scene = scene_from("format: 1\nrun: {duration_s: 5}\n");
+  const scenes::RunReport bullet = scenes::run_scene(scene);
+  EXPECT_EQ(bullet.timeseries.columns, scenes::bullet_column_names());
+  for (const auto& row : bullet.timeseries.rows) EXPECT_EQ(row.size(), scenes::timeseries_column_count());
+  EXPECT_EQ(bullet.timeseries.values(Quantity::kTime).back(), 5.0);
+  const scenes::RunReport reference =
+      scenes::run_scene(scene_from("format: 1\nrun: {duration_s: 5, engine: reference}\n"));
+  EXPECT_EQ(reference.timeseries.columns, scenes::reference_column_names());
+  ASSERT_FALSE(reference.timeseries.rows.empty());
+  EXPECT_EQ(reference.timeseries.rows.front().size(), reference.timeseries.columns.size());
+  EXPECT_DOUBLE_EQ(scenes::estimated_timeseries_bytes(10, 1),
+                   12.0 * static_cast<double>(scenes::timeseries_column_count()) * 16);
+}
+
+// render reads the run folder's timeseries.csv by name; every name it reads is a column of the table.
+TEST(Timeseries, RenderReadsOnlyColumnsOfTheTable) {
+  for (const std::string_view name : render::recognised_columns()) {
+    EXPECT_NO_THROW(scenes::column_spec(name)) << name;
+  }
+}
+
+// summary_json writes exactly the documented fields, in their order ("failure" only when failed).
+TEST(Timeseries, SummaryJsonWritesTheDocumentedFields) {
+  const scenes::Scene scene = scene_from("format: 1\nrun: {duration_s: 5}\n");
+  const auto json = scenes::summary_json(scenes::run_scene(scene), scene);
+  std::vector<std::string> keys, documented;
+  for (const auto& item : json.items()) keys.push_back(item.key());
+  for (const auto& field : scenes::summary_fields()) {
+    if (field.name != "failure") documented.emplace_back(field.name);
+  }
+  EXPECT_EQ(keys, documented);
+}
+
+TEST(Timeseries, DocsAreFresh) {
+  const auto path = scenes_test::source_dir() / "docs/timeseries.md";
+  const std::string generated = scenes::outputs_markdown();
+  if (std::getenv("SHIPSIM_UPDATE_DOCS") != nullptr) scenes_test::write_file(path, generated);
+  EXPECT_EQ(scenes_test::read_file(path), generated)
+      << "docs/timeseries.md is out of date: rerun this test with SHIPSIM_UPDATE_DOCS=1 to regenerate it";
+}
+
+}  // namespace
