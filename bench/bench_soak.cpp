@@ -162,20 +162,24 @@ bool finite(double value) { return std::isfinite(value); }
 
 // What is wrong with a finished run's summary; empty when it is valid.
 std::string summary_problem(const scenes::RunReport& report, const scenes::Scene& scene) {
-  static const std::set<std::string> kStops{"duration", "limit_line", "yaw_rate_limit", "max_distance",
-                                            "max_time", "collision",  "grounding",      "canal_end"};
-  static const std::set<std::string> kFaults{"non_finite", "divergence", "penetration"};
+  using scenes::RunStatus;
+  using scenes::StopReason;
+  static const std::set<StopReason> kStops{
+      StopReason::kDuration,  StopReason::kLimitLine, StopReason::kYawRateLimit, StopReason::kMaxDistance,
+      StopReason::kCollision, StopReason::kGrounding, StopReason::kCanalEnd};
   const scenes::RunSummary& s = report.summary;
-  if (s.status == "ok") {
-    if (!kStops.count(s.stop_reason)) return "status ok with an unknown stop reason '" + s.stop_reason + "'";
+  if (s.status == RunStatus::kOk) {
+    if (!kStops.count(s.stop_reason))
+      return std::string("status ok with an unexpected stop reason '") + to_string(s.stop_reason) + "'";
     if (s.failure) return "status ok with a failure";
-  } else if (s.status == "failed") {
+  } else if (s.status == RunStatus::kFailed) {
     if (!s.failure) return "status failed without a failure";
-    if (!kFaults.count(s.failure->reason)) return "unknown fault reason '" + s.failure->reason + "'";
+    if (!is_fault(s.failure->reason))
+      return std::string("a fault reason that is no fault '") + to_string(s.failure->reason) + "'";
     if (s.failure->quantity.empty()) return "a failure naming no quantity";
     return "";  // a guard's trip: its numbers are the offending ones, NaN included
   } else {
-    return "status '" + s.status + "'";
+    return std::string("status '") + to_string(s.status) + "'";
   }
   const double limit_s = scene.config.run.duration_s + scene.config.run.time_step_s + 1e-9;
   if (!finite(s.duration_s) || s.duration_s < 0 || s.duration_s > limit_s)
@@ -251,8 +255,9 @@ int main(int argc, char** argv) {
       if (problem.empty()) {
         // The summary must also serialise (summary.json): a throw here is a finding too.
         (void)scenes::summary_json(report, scene).dump();
-        ++outcomes[report.summary.status + ": " +
-                   (report.summary.failure ? report.summary.failure->reason : report.summary.stop_reason)];
+        ++outcomes[std::string(to_string(report.summary.status)) + ": " +
+                   to_string(report.summary.failure ? report.summary.failure->reason
+                                                    : report.summary.stop_reason)];
         simulated_s += report.summary.duration_s;
         simulated_steps += static_cast<std::uint64_t>(
             std::llround(report.summary.duration_s / scene.config.run.time_step_s));

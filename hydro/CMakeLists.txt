@@ -9,6 +9,7 @@ add_library(hydro
   src/derivatives.cpp
   src/nomoto.cpp
   src/reference_integrator.cpp
+  src/stop_reason.cpp
   src/wall_effect.cpp
 )
 target_include_directories(hydro PUBLIC include)

@@ -12,6 +12,7 @@ add_library(scenes STATIC
   src/outputs.cpp
   src/trial.cpp
   src/timeseries.cpp
+  src/binding.cpp
 )
 target_include_directories(scenes PUBLIC include)
 target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

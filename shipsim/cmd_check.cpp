@@ -54,18 +54,19 @@ int run_check(const std::vector<std::string>& arguments) {
   if (json) {
     nlohmann::ordered_json out;
     out["valid"] = true;
-    out["status"] = s.status;
-    out["clear"] = !event && s.status == "ok";
+    out["status"] = to_string(s.status);
+    out["clear"] = !event && s.status == scenes::RunStatus::kOk;
     out["summary"] = scenes::summary_json(report, scene);
     out["events"] = scenes::events_json(report);
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << "scene " << scene.document.text("name") << " (" << s.engine << " engine): "
-              << (s.status != "ok" ? (s.status == "failed" ? "FAILED" : "INTERRUPTED")
-                  : event          ? "EVENTS"
-                                   : "clear")
+    std::cout << "scene " << scene.document.text("name") << " (" << to_string(s.engine) << " engine): "
+              << (s.status != scenes::RunStatus::kOk
+                      ? (s.status == scenes::RunStatus::kFailed ? "FAILED" : "INTERRUPTED")
+                  : event ? "EVENTS"
+                          : "clear")
               << "\n"
-              << "  stopped by " << s.stop_reason << " at t = " << s.duration_s << " s, station "
+              << "  stopped by " << to_string(s.stop_reason) << " at t = " << s.duration_s << " s, station "
               << metres(s.stop_station_m) << "\n"
               << "  collision: " << (s.collision ? "yes" : "no")
               << ", grounding: " << (s.grounding ? "yes" : "no")
@@ -73,17 +74,17 @@ int run_check(const std::vector<std::string>& arguments) {
               << "  minimum under-keel clearance: " << metres(s.min_ukc_m) << "\n"
               << "  minimum bank clearance: " << metres(s.min_bank_clearance_m) << "\n";
     for (const auto& e : report.events) {
-      std::printf("  event %-10s t = %8.2f s  station %9.1f m  offset %7.2f m  %s\n", e.kind.c_str(),
+      std::printf("  event %-10s t = %8.2f s  station %9.1f m  offset %7.2f m  %s\n", to_string(e.kind),
                   e.time_s, e.station_m, e.offset_m, e.detail.c_str());
     }
     for (const auto& warning : report.warnings) std::cout << "  note: " << warning << "\n";
   }
   if (s.failure) {
-    std::cerr << "shipsim check: FAILED (" << s.failure->reason << "): " << scenes::failure_text(*s.failure)
-              << "\n";
+    std::cerr << "shipsim check: FAILED (" << to_string(s.failure->reason)
+              << "): " << scenes::failure_text(*s.failure) << "\n";
     return shipsim::kExitRuntimeError;
   }
-  if (s.status == "interrupted") return interrupt.exit_code();
+  if (s.status == scenes::RunStatus::kInterrupted) return interrupt.exit_code();
   return event ? shipsim::kExitEvent : shipsim::kExitOk;
 }
 

@@ -47,17 +47,18 @@ int run_run(const std::vector<std::string>& arguments) {
   scenes::write_run_outputs(scene, report, out_dir);
   const auto& s = report.summary;
   if (!quiet) {
-    std::cerr << "shipsim run: " << scene.document.text("name") << " (" << s.engine << "): stopped by "
-              << s.stop_reason << " at t = " << s.duration_s << " s; max sway " << s.max_sway_m << " m; "
-              << report.events.size() << " event(s); outputs in " << out_dir << "\n";
+    std::cerr << "shipsim run: " << scene.document.text("name") << " (" << to_string(s.engine)
+              << "): stopped by " << to_string(s.stop_reason) << " at t = " << s.duration_s << " s; max sway "
+              << s.max_sway_m << " m; " << report.events.size() << " event(s); outputs in " << out_dir
+              << "\n";
     for (const auto& warning : report.warnings) std::cerr << "shipsim run: note: " << warning << "\n";
   }
   if (s.failure) {
-    std::cerr << "shipsim run: FAILED (" << s.failure->reason << "): " << scenes::failure_text(*s.failure)
-              << "\n";
+    std::cerr << "shipsim run: FAILED (" << to_string(s.failure->reason)
+              << "): " << scenes::failure_text(*s.failure) << "\n";
     return shipsim::kExitRuntimeError;
   }
-  if (s.status == "interrupted") {
+  if (s.status == scenes::RunStatus::kInterrupted) {
     std::cerr << "shipsim run: interrupted by signal " << interrupt.signal_number()
               << " at t = " << s.duration_s << " s; outputs written (status interrupted) in " << out_dir
               << "\n";

@@ -35,7 +35,7 @@ std::string number_text(double value) {
 
 struct Track {
   std::vector<double> t, x, y, heading_deg, rudder_deg;
-  std::string stop_reason;
+  scenes::StopReason stop_reason = scenes::StopReason::kDuration;
 };
 
 Track run_track(const std::filesystem::path& file, std::vector<scenes::Override> overrides) {
@@ -122,11 +122,11 @@ Json stopping_trial(const std::filesystem::path& file, const scenes::Scene& scen
   for (std::size_t k = 1; k < track.t.size(); ++k) {
     track_reach += std::hypot(track.x[k] - track.x[k - 1], track.y[k] - track.y[k - 1]);
   }
-  const bool stopped = track.stop_reason == "dead_in_water";
+  const bool stopped = track.stop_reason == scenes::StopReason::kDeadInWater;
   Json j;
   j["astern_order_s"] = 0;
   j["stopped"] = stopped;
-  j["stop_reason"] = track.stop_reason;
+  j["stop_reason"] = to_string(track.stop_reason);
   j["time_to_stop_s"] = track.t.empty() ? 0.0 : track.t.back();
   j["track_reach_m"] = track_reach;
   j["track_reach_L"] = track_reach / L;

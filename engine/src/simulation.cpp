@@ -29,8 +29,32 @@ const char* to_string(EventKind kind) {
       return "grounding";
     case EventKind::kLimitLine:
       return "limit_line";
+    // A fault's event is named by its stop reason (one table: hydro/stop_reason.cpp).
+    case EventKind::kNonFinite:
+      return to_string(StopReason::kNonFinite);
+    case EventKind::kDivergence:
+      return to_string(StopReason::kDivergence);
+    case EventKind::kPenetration:
+      return to_string(StopReason::kPenetration);
   }
   return "unknown";
+}
+
+bool is_fault(EventKind kind) {
+  return kind == EventKind::kNonFinite || kind == EventKind::kDivergence || kind == EventKind::kPenetration;
+}
+
+EventKind fault_event_kind(StopReason reason) {
+  switch (reason) {
+    case StopReason::kNonFinite:
+      return EventKind::kNonFinite;
+    case StopReason::kDivergence:
+      return EventKind::kDivergence;
+    case StopReason::kPenetration:
+      return EventKind::kPenetration;
+    default:
+      throw std::logic_error(std::string("fault_event_kind: ") + to_string(reason) + " is not a fault");
+  }
 }
 
 const char* to_string(ContactSurface surface) {
@@ -43,34 +67,6 @@ const char* to_string(ContactSurface surface) {
       return "starboard_bank";
     case ContactSurface::kBed:
       return "bed";
-  }
-  return "unknown";
-}
-
-const char* to_string(StopReason reason) {
-  switch (reason) {
-    case StopReason::kDuration:
-      return "duration";
-    case StopReason::kLimitLine:
-      return "limit_line";
-    case StopReason::kYawRateLimit:
-      return "yaw_rate_limit";
-    case StopReason::kMaxDistance:
-      return "max_distance";
-    case StopReason::kCollision:
-      return "collision";
-    case StopReason::kGrounding:
-      return "grounding";
-    case StopReason::kCanalEnd:
-      return "canal_end";
-    case StopReason::kNonFinite:
-      return "non_finite";
-    case StopReason::kDivergence:
-      return "divergence";
-    case StopReason::kPenetration:
-      return "penetration";
-    case StopReason::kDeadInWater:
-      return "dead_in_water";
   }
   return "unknown";
 }

@@ -92,22 +92,6 @@ ReferenceState accelerations(const DimensionalDerivatives& d, const ReferenceSta
 
 }  // namespace
 
-const char* to_string(StopReason reason) {
-  switch (reason) {
-    case StopReason::kLimitLine:
-      return "limit_line";
-    case StopReason::kYawRateLimit:
-      return "yaw_rate_limit";
-    case StopReason::kMaxDistance:
-      return "max_distance";
-    case StopReason::kMaxTime:
-      return "max_time";
-    case StopReason::kNonFinite:
-      return "non_finite";
-  }
-  return "unknown";
-}
-
 ReferenceModel::ReferenceModel(const ReferenceModelSettings& settings, double speed_m_s)
     : settings_(validated(settings, speed_m_s)),
       speed_m_s_(speed_m_s),
@@ -274,7 +258,7 @@ ReferenceRunResult run_reference(const ReferenceModel& model, const ReferenceRun
     } else if (state.x_m > settings.max_distance_m) {
       result.stop_reason = StopReason::kMaxDistance;
     } else if (state.t_s >= settings.max_time_s) {
-      result.stop_reason = StopReason::kMaxTime;
+      result.stop_reason = StopReason::kDuration;
     } else {
       stop = false;
     }
@@ -307,7 +291,7 @@ double navigable_offset_m(const ReferenceModel& model, const ReferenceRunSetting
     settings.start_offset_m = k * step_m;
     if (settings.start_offset_m > model.limit_line_m()) break;
     const StopReason reason = run_reference(model, settings).stop_reason;
-    if (reason != StopReason::kMaxDistance && reason != StopReason::kMaxTime) break;
+    if (reason != StopReason::kMaxDistance && reason != StopReason::kDuration) break;
     navigable = settings.start_offset_m;
   }
   return navigable;

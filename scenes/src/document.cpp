@@ -502,15 +502,31 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return previous[b.size()];
 }
 
+namespace {
+
+// "a.b[2].c" -> "a.b.c": the schema path of a key path.
+std::string schema_path(const std::string& path) {
+  std::string out;
+  for (const auto& segment : split_key_path(path)) out += (out.empty() ? "" : ".") + segment.name;
+  return out;
+}
+
+}  // namespace
+
 YAML::Node Document::at(const std::string& path) const {
+  read_keys.insert(schema_path(path));
   YAML::Node node = find_node(resolved, path);
   if (!node.IsDefined()) throw std::out_of_range("scene key not in the resolved scene: " + path);
   return node;
 }
 
-bool Document::has(const std::string& path) const { return find_node(resolved, path).IsDefined(); }
+bool Document::has(const std::string& path) const {
+  read_keys.insert(schema_path(path));
+  return find_node(resolved, path).IsDefined();
+}
 
 bool Document::was_given(const std::string& path) const {
+  read_keys.insert(schema_path(path));
   return std::find(given.begin(), given.end(), path) != given.end();
 }
 

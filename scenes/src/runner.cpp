@@ -7,6 +7,7 @@
 #include "hydro/units.hpp"
 
 #include "engine/simulation.hpp"
+#include "scenes/binding.hpp"
 
 namespace scenes {
 
@@ -47,8 +48,8 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   const double half_width_m = config.canal.width_m / 2;
   RunReport report;
   RunSummary& s = report.summary;
-  s.engine = "reference";
-  s.stop_reason = hydro::to_string(result.stop_reason);
+  s.engine = EngineKind::kReference;
+  s.stop_reason = result.stop_reason;
   s.duration_s = result.stop_time_s;
   s.stop_station_m = config.initial.station_m + result.stop_x_m;
   s.stop_offset_m = result.stop_y_m;
@@ -60,9 +61,9 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   s.steering_percent = 100 * result.steering_fraction;
   s.limit_line_crossed = result.stop_reason == hydro::StopReason::kLimitLine;
   if (result.stop_reason == hydro::StopReason::kNonFinite) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     RunFailure failure;
-    failure.reason = "non_finite";
+    failure.reason = hydro::StopReason::kNonFinite;
     failure.quantity = "state";
     failure.time_s = result.stop_time_s;
     failure.value = std::numeric_limits<double>::quiet_NaN();
@@ -88,7 +89,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
     s.min_bank_clearance_m = std::min({s.min_bank_clearance_m, port_m, starboard_m});
     if (std::min(port_m, starboard_m) < 0 && collision_time_s < 0) {
       collision_time_s = p.t_s;
-      report.events.push_back({p.t_s, "collision", config.initial.station_m + p.x_m, p.y_m,
+      report.events.push_back({p.t_s, engine::EventKind::kCollision, config.initial.station_m + p.x_m, p.y_m,
                                std::string("box hull reaches the ") +
                                    (port_m < starboard_m ? "port" : "starboard") +
                                    " bank (geometric check; the reference engine has no contact physics)"});
@@ -101,12 +102,14 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   }
   s.collision = collision_time_s >= 0;
   if (s.grounding) {
-    report.events.insert(report.events.begin(),
-                         {0.0, "grounding", config.initial.station_m, config.initial.offset_m,
-                          "draft >= depth (static; the reference engine has no contact physics)"});
+    report.events.insert(
+        report.events.begin(),
+        {0.0, engine::EventKind::kGrounding, config.initial.station_m, config.initial.offset_m,
+         "draft >= depth (static; the reference engine has no contact physics)"});
   }
   if (s.limit_line_crossed) {
-    report.events.push_back({result.stop_time_s, "limit_line", s.stop_station_m, s.stop_offset_m,
+    report.events.push_back({result.stop_time_s, engine::EventKind::kLimitLine, s.stop_station_m,
+                             s.stop_offset_m,
                              "|y| > b/2 - B = " + std::to_string(model.limit_line_m()) + " m"});
   }
   std::stable_sort(report.events.begin(), report.events.end(),
@@ -117,7 +120,14 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
 
 RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   engine::ScenarioConfig config = scene.config;
-  engine::Simulation simulation(config);
+  // The engine's own checks name its fields; the user wrote scene keys.
+  std::optional<engine::Simulation> built;
+  try {
+    built.emplace(config);
+  } catch (const engine::ConfigError& error) {
+    throw engine::ConfigError(scene_key_message(error.what()));
+  }
+  engine::Simulation& simulation = *built;
   const double limit_s = config.run.duration_s;
   std::size_t steps = 0;
   bool interrupted = false;
@@ -134,14 +144,14 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
 
   RunReport report;
   RunSummary& s = report.summary;
-  s.engine = "bullet";
-  s.stop_reason = engine::to_string(r.stop_reason);
+  s.engine = EngineKind::kBullet;
+  s.stop_reason = r.stop_reason;
   s.duration_s = r.stop_time_s;
   s.stop_station_m = r.stop_station_m;
   s.stop_offset_m = r.stop_offset_m;
   if (interrupted) {
-    s.status = "interrupted";
-    s.stop_reason = "interrupted";
+    s.status = RunStatus::kInterrupted;
+    s.stop_reason = engine::StopReason::kInterrupted;
     s.duration_s = simulation.time_s();
     s.stop_station_m = simulation.state().station_m;
     s.stop_offset_m = simulation.state().offset_m;
@@ -156,7 +166,6 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   s.min_bank_clearance_m = std::min(r.min_port_clearance_m, r.min_starboard_clearance_m);
   s.max_abs_roll_deg = 0;
   for (const auto& e : result.events) {
-    const char* kind = engine::to_string(e.kind);
     std::string detail = std::string(engine::to_string(e.surface));
     if (e.kind == engine::EventKind::kLimitLine) {
       detail = "|y| > b/2 - B = " + std::to_string(config.canal.width_m / 2 - config.ship.B_m) + " m";
@@ -169,7 +178,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
           e.max_penetration_m, e.impulse_N_s, e.end_time_s);
       detail = buffer;
     }
-    report.events.push_back({e.time_s, kind, e.station_m, e.offset_m, detail});
+    report.events.push_back({e.time_s, e.kind, e.station_m, e.offset_m, detail});
     if (e.kind == engine::EventKind::kCollision) s.collision = true;
     if (e.kind == engine::EventKind::kGrounding) s.grounding = true;
     if (e.kind == engine::EventKind::kLimitLine) s.limit_line_crossed = true;
@@ -178,7 +187,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   if (r.fault) {
     const engine::Fault& f = *r.fault;
     RunFailure failure;
-    failure.reason = engine::to_string(r.stop_reason);
+    failure.reason = r.stop_reason;
     failure.quantity = f.quantity;
     failure.step = f.step;
     failure.time_s = f.time_s;
@@ -186,10 +195,10 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
     failure.bound = f.bound;
     failure.detail = f.detail;
     failure.last_good = f.last_good;
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.failure = failure;
-    report.events.push_back(
-        {f.time_s, failure.reason, f.last_good.station_m, f.last_good.offset_m, failure_text(failure)});
+    report.events.push_back({f.time_s, engine::fault_event_kind(failure.reason), f.last_good.station_m,
+                             f.last_good.offset_m, failure_text(failure)});
   }
   if (options.record_timeseries) report.timeseries.columns = bullet_column_names();
   for (const auto& p : result.samples) {
@@ -248,7 +257,7 @@ nlohmann::ordered_json failure_json(const RunFailure& f) {
   last["r_deg_s"] = rad_to_deg(g.r_rad_s);
   last["rudder_deg"] = rad_to_deg(g.rudder_rad);
   nlohmann::ordered_json j;
-  j["reason"] = f.reason;
+  j["reason"] = to_string(f.reason);
   j["quantity"] = f.quantity;
   j["step"] = f.step;
   j["time_s"] = f.time_s;
@@ -260,6 +269,18 @@ nlohmann::ordered_json failure_json(const RunFailure& f) {
 }
 
 }  // namespace
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
 
 std::string failure_text(const RunFailure& f) {
   const engine::ShipState& g = f.last_good;
@@ -330,23 +351,12 @@ const std::vector<std::string>& summary_columns() {
 }
 
 std::vector<std::string> summary_values(const RunSummary& s) {
-  return {s.engine,
-          s.stop_reason,
-          fixed(s.duration_s, 3),
-          fixed(s.stop_station_m, 3),
-          fixed(s.stop_offset_m, 4),
-          fixed(s.stop_heading_deg, 4),
-          fixed(s.max_sway_m, 4),
-          fixed(s.max_sway_station_m, 3),
-          fixed(s.max_sway_x_over_L, 4),
-          fixed(s.sway_band_m, 4),
-          fixed(s.steering_percent, 2),
-          fixed(s.max_abs_rudder_deg, 3),
-          fixed(s.min_ukc_m, 4),
-          fixed(s.min_bank_clearance_m, 4),
-          s.limit_line_crossed ? "1" : "0",
-          s.collision ? "1" : "0",
-          s.grounding ? "1" : "0"};
+  return {to_string(s.engine),        to_string(s.stop_reason),         fixed(s.duration_s, 3),
+          fixed(s.stop_station_m, 3), fixed(s.stop_offset_m, 4),        fixed(s.stop_heading_deg, 4),
+          fixed(s.max_sway_m, 4),     fixed(s.max_sway_station_m, 3),   fixed(s.max_sway_x_over_L, 4),
+          fixed(s.sway_band_m, 4),    fixed(s.steering_percent, 2),     fixed(s.max_abs_rudder_deg, 3),
+          fixed(s.min_ukc_m, 4),      fixed(s.min_bank_clearance_m, 4), s.limit_line_crossed ? "1" : "0",
+          s.collision ? "1" : "0",    s.grounding ? "1" : "0"};
 }
 
 nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene) {
@@ -354,10 +364,10 @@ nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene)
   nlohmann::ordered_json j;
   j["scene"] = scene.document.text("name");
   j["scene_file"] = scene.document.source_name;
-  j["engine"] = s.engine;
-  j["status"] = s.status;
+  j["engine"] = to_string(s.engine);
+  j["status"] = to_string(s.status);
   if (s.failure) j["failure"] = failure_json(*s.failure);
-  j["stop_reason"] = s.stop_reason;
+  j["stop_reason"] = to_string(s.stop_reason);
   j["duration_s"] = s.duration_s;
   j["stop_station_m"] = s.stop_station_m;
   j["stop_offset_m"] = s.stop_offset_m;
@@ -383,13 +393,14 @@ nlohmann::ordered_json events_json(const RunReport& report) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const auto& e : report.events) {
     events.push_back({{"time_s", e.time_s},
-                      {"kind", e.kind},
+                      {"kind", to_string(e.kind)},
                       {"station_m", e.station_m},
                       {"offset_m", e.offset_m},
                       {"detail", e.detail}});
     // The failure's event carries the failure block.
     const auto& failure = report.summary.failure;
-    if (failure && e.kind == failure->reason && e.time_s == failure->time_s) {
+    if (failure && is_fault(e.kind) && e.kind == engine::fault_event_kind(failure->reason) &&
+        e.time_s == failure->time_s) {
       events.back()["failure"] = failure_json(*failure);
     }
   }

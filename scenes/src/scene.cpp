@@ -10,6 +10,7 @@
 #include "assets/hull_generator.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
+#include "scenes/binding.hpp"
 #include "scenes/timeseries.hpp"
 
 namespace scenes {
@@ -39,13 +40,11 @@ std::string fmt(double value) {
   return out.str();
 }
 
-engine::ControlMode control_mode(const std::string& name) {
-  if (name == "scheduled") return engine::ControlMode::scheduled;
-  if (name == "counter_rudder") return engine::ControlMode::counter_rudder;
-  if (name == "bang_bang") return engine::ControlMode::bang_bang;
-  if (name == "pid_heading") return engine::ControlMode::pid_heading;
-  if (name == "los_track") return engine::ControlMode::los_track;
-  return engine::ControlMode::fixed;
+// A choice key's value through its binding (scenes/binding.hpp): an unbound text is an error, never a
+// default.
+template <class E>
+E choice(const Document& d, const ChoiceTable<E>& table) {
+  return table.value(d.text(std::string(table.key)));
 }
 
 engine::PidConfig pid_config(const Document& d, const std::string& prefix) {
@@ -55,14 +54,6 @@ engine::PidConfig pid_config(const Document& d, const std::string& prefix) {
   pid.kd_s = d.number(prefix + ".kd_s");
   pid.integral_limit_rad_s = d.number(prefix + ".integral_limit_rad_s");
   return pid;
-}
-
-// "z_down" / "z_up" / "y_up" (the format's first spellings) or a signed axis ("+y", "-z", ...).
-assets::Axis up_axis(const std::string& text) {
-  if (text == "z_down") return assets::Axis::kNegZ;
-  if (text == "z_up") return assets::Axis::kPosZ;
-  if (text == "y_up") return assets::Axis::kPosY;
-  return assets::parse_axis(text);
 }
 
 // ship.hull: a mesh_file imported in its declared frame (its checks' findings become scene warnings, its
@@ -79,10 +70,9 @@ std::string mesh_error(const std::exception& error) {
 void convert_hull(Scene& scene, Checks& checks) {
   const Document& d = scene.document;
   engine::ShipConfig& ship = scene.config.ship;
-  const bool mesh = d.text("ship.hull.kind") == "mesh";
-  const bool decomposition = d.text("ship.hull.collision_shape") == "convex_decomposition";
-  ship.collision_shape.kind = decomposition ? engine::CollisionShapeKind::kConvexDecomposition
-                                            : engine::CollisionShapeKind::kConvexHull;
+  const bool mesh = choice(d, choices::hull_kind) == HullKind::kMesh;
+  ship.collision_shape.kind = choice(d, choices::collision_shape);
+  const bool decomposition = ship.collision_shape.kind == engine::CollisionShapeKind::kConvexDecomposition;
   const std::size_t max_parts_triangles = ship.collision_shape.max_decomposition_triangles;
   // G in the hull frame (midships on the waterline): LCG 0 (the engine's G is at midships), KG above the
   // keel.
@@ -117,10 +107,10 @@ void convert_hull(Scene& scene, Checks& checks) {
     return;
   }
   assets::ImportOptions options;
-  options.frame.up = up_axis(d.text("ship.hull.mesh_up_axis"));
-  options.frame.forward = assets::parse_axis(d.text("ship.hull.mesh_forward_axis"));
+  options.frame.up = choice(d, choices::mesh_up_axis);
+  options.frame.forward = choice(d, choices::mesh_forward_axis);
   options.frame.metres_per_unit = d.number("ship.hull.mesh_scale");
-  options.frame.origin = assets::parse_origin(d.text("ship.hull.mesh_origin"));
+  options.frame.origin = choice(d, choices::mesh_origin);
   options.frame.draft_m = ship.d_m;
   options.max_triangles = static_cast<std::size_t>(d.integer("ship.hull.mesh_max_triangles"));
   if (std::abs(assets::axis_vector(options.frame.up).dot(assets::axis_vector(options.frame.forward))) > 0.5) {
@@ -219,9 +209,11 @@ void convert(Scene& scene, Checks& checks) {
   // ---- Hydrodynamic model.
   engine::HydroModelConfig& hm = ship.hydro;
   const std::string model = d.text("ship.hydro.model");
-  hm.kind = model == "nomoto" ? engine::HydroModelKind::kNomoto : engine::HydroModelKind::kLinearDerivatives;
+  const HydroModelChoice model_choice = choice(d, choices::hydro_model);
+  hm.kind = model_choice == HydroModelChoice::kNomoto ? engine::HydroModelKind::kNomoto
+                                                      : engine::HydroModelKind::kLinearDerivatives;
   hm.derivative_source = engine::DerivativeSource::kMatsumuraBuiltin;
-  if (model == "derivatives_csv") {
+  if (model_choice == HydroModelChoice::kDerivativesCsv) {
     if (!d.has("ship.hydro.derivatives_file")) {
       checks.error("ship.hydro.model",
                    "model derivatives_csv needs ship.hydro.derivatives_file (a CSV of prime "
@@ -229,10 +221,17 @@ void convert(Scene& scene, Checks& checks) {
     } else {
       const auto file = d.file("ship.hydro.derivatives_file");
       scene.referenced_files.push_back(file);
-      const std::string sign = d.text("ship.hydro.derivatives_rudder_sign");
-      std::optional<hydro::RudderSign> source_sign;
-      if (sign == "starboard_positive") source_sign = hydro::RudderSign::kStarboardPositive;
-      if (sign == "port_positive") source_sign = hydro::RudderSign::kPortPositive;
+      std::optional<hydro::RudderSign> source_sign;  // kFromFile: the file's comment says
+      switch (choice(d, choices::derivatives_rudder_sign)) {
+        case RudderSignChoice::kFromFile:
+          break;
+        case RudderSignChoice::kStarboardPositive:
+          source_sign = hydro::RudderSign::kStarboardPositive;
+          break;
+        case RudderSignChoice::kPortPositive:
+          source_sign = hydro::RudderSign::kPortPositive;
+          break;
+      }
       try {
         hm.derivatives = hydro::load_derivatives(file.string(), source_sign).prime;
         hm.derivative_source = engine::DerivativeSource::kGiven;
@@ -248,24 +247,20 @@ void convert(Scene& scene, Checks& checks) {
                      model + ")");
   }
   const std::string surge = d.text("ship.hydro.surge");
-  hm.surge = surge == "hold_speed"   ? engine::SurgeModel::kHoldSpeed
-             : surge == "propulsion" ? engine::SurgeModel::kPropulsion
-                                     : engine::SurgeModel::kMatsumuraXZero;
+  hm.surge = choice(d, choices::surge);
   ship.propulsion.surge_added_mass_prime = d.number("ship.propulsion.surge_added_mass_prime");
   ship.propulsion.resistance_prime = d.number("ship.propulsion.resistance_prime");
   ship.propulsion.astern_thrust_ratio = d.number("ship.propulsion.astern_thrust_ratio");
   ship.propulsion.reversal_time_s = d.number("ship.propulsion.reversal_time_s");
   const std::string nomoto_source = d.text("ship.hydro.nomoto.source");
-  hm.nomoto_source = nomoto_source == "from_derivatives" ? engine::NomotoSource::kFromDerivatives
-                     : nomoto_source == "motora"         ? engine::NomotoSource::kFromMotoraKn
-                                                         : engine::NomotoSource::kGivenKT;
+  hm.nomoto_source = choice(d, choices::nomoto_source);
   if (d.has("ship.hydro.nomoto.K_per_s")) hm.nomoto_K_per_s = d.number("ship.hydro.nomoto.K_per_s");
   if (d.has("ship.hydro.nomoto.K_prime"))
     hm.nomoto_K_per_s = d.number("ship.hydro.nomoto.K_prime") * speed_m_s / ship.L_m;
   if (d.has("ship.hydro.nomoto.T_s")) hm.nomoto_T_s = d.number("ship.hydro.nomoto.T_s");
   if (d.has("ship.hydro.nomoto.T_prime"))
     hm.nomoto_T_s = d.number("ship.hydro.nomoto.T_prime") * ship.L_m / speed_m_s;
-  if (model == "nomoto") {
+  if (model_choice == HydroModelChoice::kNomoto) {
     const bool has_K = d.has("ship.hydro.nomoto.K_per_s") || d.has("ship.hydro.nomoto.K_prime");
     const bool has_T = d.has("ship.hydro.nomoto.T_s") || d.has("ship.hydro.nomoto.T_prime");
     if (hm.nomoto_source == engine::NomotoSource::kGivenKT && !has_K) {
@@ -279,9 +274,7 @@ void convert(Scene& scene, Checks& checks) {
   hm.motora_yaw_gyradius_over_L = d.number("ship.hydro.nomoto.yaw_gyradius_with_added_L");
   hm.pivot_point_forward_of_G_over_L = d.number("ship.hydro.nomoto.pivot_point_L");
   hm.wall_effect = d.boolean("canal.wall_effect.enabled");
-  hm.wall_table = d.text("canal.wall_effect.table") == "wall_increment"
-                      ? engine::WallForceTable::kWallIncrement
-                      : engine::WallForceTable::kBeta0Row;
+  hm.wall_table = choice(d, choices::wall_table);
   hm.wall_width_correction = d.boolean("canal.wall_effect.width_correction");
   hm.wall_depth_correction = d.boolean("canal.wall_effect.depth_correction");
 
@@ -301,9 +294,7 @@ void convert(Scene& scene, Checks& checks) {
                                                " m from G, beyond the ship's length " + fmt(ship.L_m) + " m");
   }
   ship.roll.enabled = d.boolean("ship.roll.enabled");
-  ship.roll.gyradius_source = d.text("ship.roll.kappa_estimator") == "nasu_passenger"
-                                  ? engine::RollGyradiusSource::kNasuPassenger
-                                  : engine::RollGyradiusSource::kImo;
+  ship.roll.gyradius_source = choice(d, choices::kappa_estimator);
   if (d.has("ship.roll.kappa_m") || d.has("ship.roll.kappa_B")) {
     if (d.was_given("ship.roll.kappa_estimator")) {
       checks.error("ship.roll.kappa_estimator",
@@ -321,10 +312,7 @@ void convert(Scene& scene, Checks& checks) {
   ship.vertical.heave_damping_ratio = d.number("ship.vertical.heave_damping_ratio");
   ship.vertical.pitch_added_inertia_ratio = d.number("ship.vertical.pitch_added_inertia_ratio");
   ship.vertical.pitch_damping_ratio = d.number("ship.vertical.pitch_damping_ratio");
-  const std::string squat = d.text("ship.vertical.squat");
-  ship.vertical.squat = squat == "none"      ? engine::SquatFormula::kNone
-                        : squat == "barrass" ? engine::SquatFormula::kBarrass
-                                             : engine::SquatFormula::kIcorels;
+  ship.vertical.squat = choice(d, choices::squat);
   convert_hull(scene, checks);
 
   // ---- Canal.
@@ -346,7 +334,7 @@ void convert(Scene& scene, Checks& checks) {
   double total_length_m = 0;
   for (std::size_t i = 0; i < centreline.size(); ++i) {
     const std::string p = "canal.centreline[" + std::to_string(i) + "]";
-    const bool arc = d.text(p + ".kind") == "arc";
+    const bool arc = choices::centreline_kind.value(d.text(p + ".kind")) == engine::CanalSegment::Kind::arc;
     if (arc) {
       if (!d.has(p + ".radius_m") || !d.has(p + ".turn_deg")) {
         checks.error(p, "an arc needs radius_m and turn_deg");
@@ -435,19 +423,17 @@ void convert(Scene& scene, Checks& checks) {
 
   // ---- Control.
   engine::ControlConfig& control = c.control;
-  control.mode = control_mode(d.text("control.controller"));
+  control.mode = choice(d, choices::controller);
   control.fixed_rudder_rad = deg_to_rad(d.number("control.rudder_deg"));
   control.max_command_rad = deg_to_rad(d.number("control.max_command_deg"));
   if (d.has("control.full_astern_at_s")) {
     control.full_astern_at_s = d.number("control.full_astern_at_s");
-    if (surge != "propulsion") {
+    if (hm.surge != engine::SurgeModel::kPropulsion) {
       checks.error("control.full_astern_at_s",
                    "a full-astern order needs ship.hydro.surge: propulsion (surge is " + surge + ")");
     }
   }
-  control.schedule.interpolation = d.text("control.schedule.interpolation") == "linear"
-                                       ? engine::ScheduleConfig::Interpolation::linear
-                                       : engine::ScheduleConfig::Interpolation::step;
+  control.schedule.interpolation = choice(d, choices::schedule_interpolation);
   const YAML::Node points = d.at("control.schedule.points");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string p = "control.schedule.points[" + std::to_string(i) + "]";
@@ -542,11 +528,8 @@ void convert(Scene& scene, Checks& checks) {
   scene.write_events = d.boolean("outputs.events");
 
   // ---- Engine choice.
-  scene.engine = d.text("run.engine") == "reference" ? EngineKind::kReference : EngineKind::kBullet;
-  const std::string scheme = d.text("run.reference_scheme");
-  scene.reference_scheme = scheme == "rk4"             ? hydro::IntegrationScheme::kRk4
-                           : scheme == "forward_euler" ? hydro::IntegrationScheme::kForwardEuler
-                                                       : hydro::IntegrationScheme::kPaperEuler;
+  scene.engine = choice(d, choices::run_engine);
+  scene.reference_scheme = choice(d, choices::reference_scheme);
   if (scene.engine == EngineKind::kReference) {
     if (hm.kind != engine::HydroModelKind::kLinearDerivatives) {
       checks.error("run.engine",
@@ -603,6 +586,8 @@ Scene finish(Document document) {
 }
 
 }  // namespace
+
+const char* to_string(EngineKind kind) { return choices::run_engine.text(kind).data(); }
 
 double estimated_timeseries_bytes(double duration_s, double interval_s) {
   return (std::floor(duration_s / interval_s) + 2) * static_cast<double>(timeseries_column_count()) * 16;

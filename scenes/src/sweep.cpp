@@ -544,7 +544,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
         run_options.record_timeseries = false;
         run_options.cancel = options.cancel;
         const RunReport report = run_scene(scene, run_options);
-        if (report.summary.status == "interrupted") {
+        if (report.summary.status == RunStatus::kInterrupted) {
           stop = true;  // not finished: not recorded, --resume runs it again
           return;
         }

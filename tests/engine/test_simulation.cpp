@@ -27,7 +27,7 @@ struct Comparison {
   double engine_stop_x_m = 0;
   double reference_stop_x_m = 0;
   engine::StopReason engine_stop = engine::StopReason::kDuration;
-  hydro::StopReason reference_stop = hydro::StopReason::kMaxTime;
+  hydro::StopReason reference_stop = hydro::StopReason::kDuration;
   double engine_final_offset_m = 0;
   double reference_final_offset_m = 0;
   double engine_first_event_x_m = -1;

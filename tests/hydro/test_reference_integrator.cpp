@@ -125,7 +125,7 @@ TEST(ReferenceIntegrator, CounterRudderDriftsToTheCentreFromModerateOffsets) {
   for (const double y0 : {0.4, 0.6, 0.8}) {
     const ReferenceRunResult r =
         run_from(y0, 8.0, SteeringMode::kCounterRudder, 1.0, IntegrationScheme::kPaperEuler, 300.0);
-    EXPECT_EQ(r.stop_reason, StopReason::kMaxTime) << "y0/B = " << y0;
+    EXPECT_EQ(r.stop_reason, StopReason::kDuration) << "y0/B = " << y0;
     EXPECT_LT(std::abs(r.stop_y_m), y0 * kB - 5.0) << "y0/B = " << y0;
     EXPECT_NEAR(r.stop_heading_rad, 0.0, 1e-12);  // the counter-rudder holds r = 0 exactly
     // It settles where the wall's |C_L / C_N| equals the rudder's |Y_delta'/N_delta'| = 2.13 (eqs. 17-19),
@@ -234,7 +234,7 @@ TEST(ReferenceIntegrator, BangBangSteeringHoldsTheTrackNear0_6B) {
   // starts 0.4 ... 1.0 B; from 1.2 B the suction wins and the ship reaches the limit line.
   for (const double y0 : {0.4, 0.6, 0.8, 1.0}) {
     const ReferenceRunResult r = run_from(y0, 8.0, SteeringMode::kBangBang);
-    EXPECT_EQ(r.stop_reason, StopReason::kMaxTime) << "y0/B = " << y0;
+    EXPECT_EQ(r.stop_reason, StopReason::kDuration) << "y0/B = " << y0;
     EXPECT_GT(r.max_sway_m / kB, 0.5) << "y0/B = " << y0;
     EXPECT_LT(r.max_sway_m / kB, 0.7) << "y0/B = " << y0;
     EXPECT_GT(r.steering_fraction, 0.1) << "y0/B = " << y0;

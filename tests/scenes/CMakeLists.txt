@@ -9,6 +9,7 @@ add_executable(test_scenes
   test_mesh_hull.cpp
   test_outcome.cpp
   test_timeseries.cpp
+  test_binding.cpp
 )
 # render: test_timeseries checks the columns render reads against the table.
 target_link_libraries(test_scenes PRIVATE scenes render nlohmann_json::nlohmann_json GTest::gtest_main)

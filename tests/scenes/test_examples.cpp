@@ -57,8 +57,8 @@ TEST(Examples, MatsumuraDeltaZeroAgreesWithTheReferenceAndThePaper) {
     const auto bullet = run("matsumura_delta0.yaml", {{"initial.offset_B", offset, "test"}});
     const auto reference = run("matsumura_delta0.yaml",
                                {{"initial.offset_B", offset, "test"}, {"run.engine", "reference", "test"}});
-    EXPECT_EQ(bullet.summary.stop_reason, "limit_line") << offset;
-    EXPECT_EQ(reference.summary.stop_reason, "limit_line") << offset;
+    EXPECT_EQ(bullet.summary.stop_reason, scenes::StopReason::kLimitLine) << offset;
+    EXPECT_EQ(reference.summary.stop_reason, scenes::StopReason::kLimitLine) << offset;
     EXPECT_TRUE(bullet.summary.limit_line_crossed);
     EXPECT_NEAR(bullet.summary.stop_station_m, reference.summary.stop_station_m, 0.2 * kL_m) << offset;
     EXPECT_NEAR(bullet.summary.max_sway_m, reference.summary.max_sway_m, 0.02 * kB_m) << offset;
@@ -73,7 +73,7 @@ TEST(Examples, CounterRudderDriftDirectionsOfThePaper) {
   EXPECT_LT(std::abs(inside.summary.stop_offset_m), 0.8 * kB_m - 0.02 * kB_m);
   EXPECT_FALSE(inside.summary.limit_line_crossed);
   const auto outside = run("matsumura_counter_rudder.yaml", {{"initial.offset_B", "1.2", "test"}});
-  EXPECT_EQ(outside.summary.stop_reason, "limit_line");
+  EXPECT_EQ(outside.summary.stop_reason, scenes::StopReason::kLimitLine);
   EXPECT_GT(outside.summary.stop_offset_m, 1.2 * kB_m);
 }
 
@@ -85,7 +85,7 @@ TEST(Examples, BangBangThirtyFiveDegreesHoldsTheSwayToAboutSixTenthsB) {
   EXPECT_LT(report.summary.max_sway_m, 0.7 * kB_m);
   EXPECT_GT(report.summary.max_sway_m, 0.3 * kB_m);  // the rule lets it wander B/2 before acting
   EXPECT_GT(report.summary.steering_percent, 0);
-  EXPECT_EQ(report.summary.stop_reason, "max_distance");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kMaxDistance);
 }
 
 // Motora 1958 eq. 18: psi(t) = K delta [t - T (1 - exp(-t/T))] for the Nomoto ship with an ideal rudder step.
@@ -133,16 +133,16 @@ TEST(Examples, RollDecayPeriodAndDecrement) {
 TEST(Examples, ShallowCanalGrounds) {
   const auto report = run("shallow_grounding.yaml");
   EXPECT_TRUE(report.summary.grounding);
-  EXPECT_EQ(report.summary.stop_reason, "grounding");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kGrounding);
   EXPECT_LT(report.summary.min_ukc_m, 0.95);
   ASSERT_FALSE(report.events.empty());
-  EXPECT_EQ(report.events.front().kind, "grounding");
+  EXPECT_EQ(report.events.front().kind, scenes::EventKind::kGrounding);
 }
 
 TEST(Examples, BankCollisionIsDetected) {
   const auto report = run("bank_collision.yaml");
   EXPECT_TRUE(report.summary.collision);
-  EXPECT_EQ(report.summary.stop_reason, "collision");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kCollision);
   EXPECT_LT(report.summary.min_bank_clearance_m, 0.5 * kB_m);
 }
 
@@ -150,7 +150,7 @@ TEST(Examples, BankCollisionIsDetected) {
 TEST(Examples, TrapezoidalBendPassageIsClear) {
   const auto report = run("trapezoidal_bend.yaml");
   EXPECT_FALSE(report.summary.any_event());
-  EXPECT_EQ(report.summary.stop_reason, "canal_end");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kCanalEnd);
   EXPECT_GT(report.summary.min_bank_clearance_m, 5.0);
   EXPECT_LT(report.summary.sway_band_m, 2 * kB_m);
 }
@@ -158,7 +158,7 @@ TEST(Examples, TrapezoidalBendPassageIsClear) {
 TEST(Examples, DemoPassageIsClearAndHoldsTheTrack) {
   const auto report = run("demo.yaml");
   EXPECT_FALSE(report.summary.any_event());
-  EXPECT_EQ(report.summary.stop_reason, "max_distance");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kMaxDistance);
   // Starts 0.8 B off the axis; the limit line is 1.4 B: the sway stays inside it.
   EXPECT_LT(report.summary.max_sway_m, 0.6 * kB_m);
 }
@@ -168,7 +168,7 @@ TEST(Examples, DemoPassageIsClearAndHoldsTheTrack) {
 // little); the full-speed PID autopilot loses her to the starboard bank.
 TEST(Examples, CrashStopInTheCanal) {
   const auto report = run("crash_stop_canal.yaml");
-  EXPECT_EQ(report.summary.stop_reason, "dead_in_water");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kDeadInWater);
   EXPECT_FALSE(report.summary.collision);
   EXPECT_FALSE(report.summary.grounding);
   EXPECT_LT(report.summary.sway_band_m, 0.5 * kB_m);
@@ -183,7 +183,7 @@ TEST(Examples, CrashStopInTheCanal) {
   EXPECT_NEAR(head_reach_m / reference_m, 1.0, 0.01);
   const auto pid = run("crash_stop_canal.yaml", {{"control.controller", "pid_heading", "test"}});
   EXPECT_TRUE(pid.summary.collision);
-  EXPECT_EQ(pid.summary.stop_reason, "collision");
+  EXPECT_EQ(pid.summary.stop_reason, scenes::StopReason::kCollision);
 }
 
 }  // namespace

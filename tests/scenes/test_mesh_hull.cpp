@@ -25,8 +25,9 @@ constexpr double kL_m = 300, kB_m = 50;
 const char* const kMeshScene = "mesh_hull_collision.yaml";
 
 const scenes::RunEvent* first_collision(const scenes::RunReport& report) {
-  const auto it = std::find_if(report.events.begin(), report.events.end(),
-                               [](const scenes::RunEvent& e) { return e.kind == "collision"; });
+  const auto it = std::find_if(report.events.begin(), report.events.end(), [](const scenes::RunEvent& e) {
+    return e.kind == scenes::EventKind::kCollision;
+  });
   return it == report.events.end() ? nullptr : &*it;
 }
 
@@ -87,7 +88,7 @@ TEST(MeshHull, SheersOffTheStarboardBankIntoThePortBankWhereTheGeneratedHullDoes
   const scenes::Scene mesh_scene = scenes::load_scene(scene_path(kMeshScene));
   const scenes::RunReport mesh = scenes::run_scene(mesh_scene);
   EXPECT_TRUE(mesh.summary.collision);
-  EXPECT_EQ(mesh.summary.stop_reason, "collision");
+  EXPECT_EQ(mesh.summary.stop_reason, scenes::StopReason::kCollision);
   EXPECT_GT(mesh.summary.max_sway_m, 0.25 * kB_m);
   EXPECT_LT(mesh.summary.stop_heading_deg, -5.0);  // bow to port at the hit
   const scenes::RunEvent* mesh_hit = first_collision(mesh);

@@ -64,7 +64,7 @@ const char* kBlowUp =
 TEST(Outcome, NormalRunIsOk) {
   const scenes::Scene scene = scene_from("format: 1\nrun: {duration_s: 20}\n");
   const scenes::RunReport report = scenes::run_scene(scene);
-  EXPECT_EQ(report.summary.status, "ok");
+  EXPECT_EQ(report.summary.status, scenes::RunStatus::kOk);
   EXPECT_FALSE(report.summary.failure.has_value());
   const auto json = scenes::summary_json(report, scene);
   EXPECT_EQ(json["status"], "ok");
@@ -79,19 +79,19 @@ TEST(Outcome, DivergenceGuardFailsTheRun) {
   const auto dir = scratch("outcome_divergence");
   const scenes::Scene scene = scene_from(kTightYawGuard);
   const scenes::RunReport report = scenes::run_scene(scene);
-  ASSERT_EQ(report.summary.status, "failed");
+  ASSERT_EQ(report.summary.status, scenes::RunStatus::kFailed);
   ASSERT_TRUE(report.summary.failure.has_value());
   const scenes::RunFailure& failure = *report.summary.failure;
-  EXPECT_EQ(failure.reason, "divergence");
+  EXPECT_EQ(failure.reason, scenes::StopReason::kDivergence);
   EXPECT_EQ(failure.quantity, "r_rad_s");
   EXPECT_DOUBLE_EQ(failure.bound, hydro::deg_to_rad(0.05));
   EXPECT_GT(std::abs(failure.value), failure.bound);
   EXPECT_LE(std::abs(failure.last_good.r_rad_s), failure.bound);
   EXPECT_NEAR(failure.time_s, static_cast<double>(failure.step) * 0.05, 1e-9);
   EXPECT_NEAR(failure.last_good.time_s, failure.time_s - 0.05, 1e-9);
-  EXPECT_EQ(report.summary.stop_reason, "divergence");
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kDivergence);
   ASSERT_FALSE(report.events.empty());
-  EXPECT_EQ(report.events.back().kind, "divergence");
+  EXPECT_EQ(report.events.back().kind, scenes::EventKind::kDivergence);
   EXPECT_NE(report.events.back().detail.find("step " + std::to_string(failure.step)), std::string::npos);
   EXPECT_NE(report.events.back().detail.find("r_rad_s"), std::string::npos);
   EXPECT_NE(report.events.back().detail.find("last good state"), std::string::npos);
@@ -154,12 +154,12 @@ TEST(Outcome, PenetrationGuardFailsAHardGrounding) {
       "format: 1\ncanal: {depth_m: 18.5}\ninitial: {allow_grounded_start: true}\nrun:\n  duration_s: 10\n";
   const scenes::RunReport report =
       scenes::run_scene(scene_from(base + "  guards: {max_penetration_m: 0.1}\n"));
-  ASSERT_EQ(report.summary.status, "failed");
-  EXPECT_EQ(report.summary.failure->reason, "penetration");
+  ASSERT_EQ(report.summary.status, scenes::RunStatus::kFailed);
+  EXPECT_EQ(report.summary.failure->reason, scenes::StopReason::kPenetration);
   EXPECT_EQ(report.summary.failure->quantity, "penetration_m");
   EXPECT_EQ(report.summary.failure->step, 1u);
   EXPECT_NEAR(report.summary.failure->value, 0.52, 0.01);
-  EXPECT_EQ(scenes::run_scene(scene_from(base)).summary.status, "ok");
+  EXPECT_EQ(scenes::run_scene(scene_from(base)).summary.status, scenes::RunStatus::kOk);
 }
 
 // Off the wall table (|y/B| = 1.6 > 1.4 for the whole run): one note per run, not one per step.
@@ -168,7 +168,7 @@ TEST(Outcome, WallTableOutsideItsRangeIsReportedOnce) {
       "format: 1\ncanal: {width_B: 8}\ninitial: {offset_B: 1.6}\nrun: {duration_s: 60, stop: "
       "{at_limit_line: false}}\n");
   const scenes::RunReport report = scenes::run_scene(scene);
-  EXPECT_EQ(report.summary.status, "ok");
+  EXPECT_EQ(report.summary.status, scenes::RunStatus::kOk);
   std::size_t notes = 0;
   for (const auto& warning : report.warnings) notes += warning.find("|y/B| > 1.4") != std::string::npos;
   EXPECT_EQ(notes, 1u);
@@ -227,8 +227,8 @@ TEST(Outcome, CancelledRunIsInterrupted) {
   scenes::RunOptions options;
   options.cancel = &cancel;
   const scenes::RunReport report = scenes::run_scene(scene, options);
-  EXPECT_EQ(report.summary.status, "interrupted");
-  EXPECT_EQ(report.summary.stop_reason, "interrupted");
+  EXPECT_EQ(report.summary.status, scenes::RunStatus::kInterrupted);
+  EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kInterrupted);
   EXPECT_NEAR(report.summary.duration_s, 0.05, 1e-12) << "one step";
   EXPECT_EQ(report.timeseries.rows.size(), 1u) << "the initial sample";
   EXPECT_EQ(scenes::summary_json(report, scene)["status"], "interrupted");

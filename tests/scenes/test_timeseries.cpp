@@ -102,3 +102,30 @@ TEST(Timeseries, DocsAreFresh) {
 }
 
 }  // namespace
+
+namespace {
+
+// The shared enums' texts come from one table each: every value has its own text and reads back.
+TEST(Vocabulary, EveryStopReasonStatusAndEventKindHasOneText) {
+  std::set<std::string> texts;
+  for (int i = 0; i <= static_cast<int>(scenes::StopReason::kInterrupted); ++i) {
+    const auto reason = static_cast<scenes::StopReason>(i);
+    const std::string text = to_string(reason);
+    EXPECT_NE(text, "unknown") << i;
+    EXPECT_TRUE(texts.insert(text).second) << text;
+    EXPECT_EQ(hydro::stop_reason_from_string(text), reason) << text;
+    if (is_fault(reason)) {
+      EXPECT_STREQ(to_string(engine::fault_event_kind(reason)), text.c_str());
+      EXPECT_TRUE(is_fault(engine::fault_event_kind(reason)));
+    }
+  }
+  EXPECT_FALSE(hydro::stop_reason_from_string("max_time").has_value());
+  EXPECT_STREQ(to_string(scenes::EventKind::kCollision), "collision");
+  EXPECT_STREQ(to_string(scenes::EventKind::kLimitLine), "limit_line");
+  EXPECT_STREQ(to_string(scenes::RunStatus::kOk), "ok");
+  EXPECT_STREQ(to_string(scenes::RunStatus::kFailed), "failed");
+  EXPECT_STREQ(to_string(scenes::RunStatus::kInterrupted), "interrupted");
+  EXPECT_STREQ(to_string(scenes::EngineKind::kReference), "reference");
+}
+
+}  // namespace

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hydro/stop_reason.hpp"
 #include "hydro/wall_effect.hpp"
 
 namespace engine {
@@ -71,8 +72,20 @@ struct Sample {
   double starboard_clearance_m = 0;  // hull to starboard bank (m)
 };
 
-enum class EventKind { kCollision, kGrounding, kLimitLine };
+// What an event is: the engine records the first three; a numerical guard's trip is recorded by the run
+// report (scenes) as an event of its fault kind. Its text (events.json's "kind") comes from to_string.
+enum class EventKind {
+  kCollision,    // "collision": a bank contact episode
+  kGrounding,    // "grounding": a bed contact episode
+  kLimitLine,    // "limit_line": the first crossing of |y| > b/2 - B
+  kNonFinite,    // "non_finite": the fault of StopReason::kNonFinite
+  kDivergence,   // "divergence": the fault of StopReason::kDivergence
+  kPenetration,  // "penetration": the fault of StopReason::kPenetration
+};
 const char* to_string(EventKind kind);
+// True for the fault kinds; the event kind of a fault reason (is_fault(reason) must hold).
+bool is_fault(EventKind kind);
+EventKind fault_event_kind(hydro::StopReason reason);
 
 enum class ContactSurface { kNone, kPortBank, kStarboardBank, kBed };
 const char* to_string(ContactSurface surface);
@@ -96,27 +109,11 @@ struct Event {
   double end_time_s = 0;         // last substep in contact (s)
 };
 
-// Why a run stopped.
-enum class StopReason {
-  kDuration,      // run.duration_s reached
-  kLimitLine,     // |y| > b/2 - B
-  kYawRateLimit,  // |r| > stop.max_yaw_rate_rad_s
-  kMaxDistance,   // stop.max_distance_m travelled along the canal
-  kCollision,     // stop.on_collision and a bank contact began
-  kGrounding,     // stop.on_grounding and a bed contact began
-  kCanalEnd,      // the station passed the canal's end
-  kDeadInWater,   // stop.when_dead_in_water: u <= 0 after the full-astern order
-  // Faults (RunSummary::fault says which quantity, its value and bound, and the last good state):
-  kNonFinite,    // a NaN or infinity in the state or in the applied forces and torques
-  kDivergence,   // speed, yaw rate or roll beyond run.guards' physical bounds
-  kPenetration,  // a hull contact point deeper than run.guards.max_penetration_m into a bank or the bed
-};
-// True for the fault reasons (kNonFinite, kDivergence, kPenetration): the run failed.
-inline bool is_fault(StopReason reason) {
-  return reason == StopReason::kNonFinite || reason == StopReason::kDivergence ||
-         reason == StopReason::kPenetration;
-}
-const char* to_string(StopReason reason);
+// Why a run stopped: the one stop-reason vocabulary (hydro/stop_reason.hpp), shared with the reference
+// integrator and the run report. The engine never sets kInterrupted (its caller stops stepping).
+using hydro::is_fault;
+using hydro::StopReason;
+using hydro::to_string;
 
 // A numerical guard's trip (engine::GuardConfig): what crossed which bound when, and the ship's state at the
 // end of the step before (the last good state). The run stops at the end of the substep that tripped; nothing

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hydro/derivatives.hpp"
+#include "hydro/stop_reason.hpp"
 #include "hydro/units.hpp"
 #include "hydro/wall_effect.hpp"
 
@@ -57,14 +58,9 @@ struct ReferenceModelSettings {
   double density_kg_m3 = kSeaWaterDensity_kg_m3;
 };
 
-enum class StopReason {
-  kLimitLine,     // |y| > b/2 - B (the ship's centre within one breadth of a wall)
-  kYawRateLimit,  // |r| > max_yaw_rate_rad_s (paper: 6 deg/s)
-  kMaxDistance,   // x - x_start > max_distance_m
-  kMaxTime,       // t > max_time_s
-  kNonFinite,     // the state became NaN or infinite (a fault, never expected)
-};
-const char* to_string(StopReason reason);
+// A reference run ends by kLimitLine (|y| > b/2 - B), kYawRateLimit (|r| > max_yaw_rate_rad_s), kMaxDistance
+// (x - x_start > max_distance_m), kDuration (t >= max_time_s) or kNonFinite (the state became NaN or
+// infinite: a fault, never expected); the other reasons are the Bullet engine's.
 
 // Settings of one run (the speed U is the model's); the start is parallel to the axis unless
 // start_heading_rad says otherwise.
@@ -96,7 +92,7 @@ struct TrajectorySample {
 };
 
 struct ReferenceRunResult {
-  StopReason stop_reason = StopReason::kMaxTime;
+  StopReason stop_reason = StopReason::kDuration;
   std::size_t steps = 0;
   double stop_time_s = 0;
   double stop_x_m = 0;  // station x at the stop (from the start), m

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct Document {
   std::vector<std::string> given;           // key paths the file (or an override) stated explicitly
   // With keep_going: the format errors found (an invalid value's default stands in for it in `resolved`).
   std::vector<Diagnostic> format_errors;
+  // The schema paths (list indices dropped: "canal.centreline.kind") of every key read through at / has /
+  // was_given and the typed readers: test_scenes checks that the conversion reads every key of the schema.
+  mutable std::set<std::string> read_keys;
 
   // The value at a key path (must exist in the resolved tree).
   YAML::Node at(const std::string& path) const;

@@ -19,11 +19,22 @@
 
 namespace scenes {
 
+// The shared vocabularies (hydro/stop_reason.hpp, engine/recorder.hpp) the run report uses.
+using engine::EventKind;
+using engine::StopReason;
+
+// How a run ended (summary.json's "status": the text of to_string).
+enum class RunStatus {
+  kOk,           // "ok": a stop condition ended the run
+  kFailed,       // "failed": a numerical fault (RunSummary::failure says which)
+  kInterrupted,  // "interrupted": RunOptions::cancel was set; the run stopped after the step in progress
+};
+const char* to_string(RunStatus status);
+
 // Something that happened during a run.
 struct RunEvent {
   double time_s = 0;
-  std::string kind;  // "limit_line", "collision", "grounding", "yaw_rate_limit", "canal_end", a fault:
-                     // "non_finite", "divergence", "penetration"
+  engine::EventKind kind = engine::EventKind::kCollision;  // a contact, the limit line, or a fault
   double station_m = 0;
   double offset_m = 0;
   std::string detail;
@@ -31,7 +42,7 @@ struct RunEvent {
 
 // Why a run failed: a numerical guard's trip (engine::Fault, run.guards).
 struct RunFailure {
-  std::string reason;    // the stop reason: "non_finite", "divergence" or "penetration"
+  engine::StopReason reason = engine::StopReason::kNonFinite;  // a fault: is_fault(reason)
   std::string quantity;  // with its unit (SI): "speed_m_s", "r_rad_s", "force_y_N", "penetration_m", ...
   std::size_t step = 0;  // the engine step (1-based) during which it tripped
   double time_s = 0;     // simulated time of the trip (s)
@@ -43,13 +54,11 @@ struct RunFailure {
 
 // Per-run numbers (the sweep's columns). NaN = not computed by the engine used.
 struct RunSummary {
-  std::string engine;  // "bullet" or "reference"
-  // "ok" (the run ended by a stop condition), "failed" (a numerical fault: `failure` says which) or
-  // "interrupted" (RunOptions::cancel was set: the run stopped after the step in progress).
-  std::string status = "ok";
-  std::optional<RunFailure> failure;
-  std::string stop_reason;  // why the run ended ("interrupted" when cancelled)
-  double duration_s = 0;    // simulated time at the stop (s)
+  EngineKind engine = EngineKind::kBullet;
+  RunStatus status = RunStatus::kOk;
+  std::optional<RunFailure> failure;                               // set when status is kFailed
+  engine::StopReason stop_reason = engine::StopReason::kDuration;  // kInterrupted when cancelled
+  double duration_s = 0;                                           // simulated time at the stop (s)
   double stop_station_m = 0;
   double stop_offset_m = 0;
   double stop_heading_deg = 0;

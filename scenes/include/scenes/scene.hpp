@@ -18,6 +18,8 @@ enum class EngineKind {
   kBullet,     // the 6-DOF Bullet engine (engine::Simulation)
   kReference,  // hydro's 3-DOF reference integrator (linear derivatives, straight rectangular canal)
 };
+// "bullet" or "reference": run.engine's choice (summary.json's "engine").
+const char* to_string(EngineKind kind);
 
 struct Scene {
   Document document;              // resolved: every key of the format, defaults filled

@@ -1,0 +1,145 @@
+// The schema binding (scenes/binding.hpp, scene.cpp's conversion): every choice key of the schema is bound
+// to its enum in one table, the table binds exactly the schema's texts, each maps to a value and back; and
+// the conversion reads every key of the schema. A choice or a key added to the schema without its binding
+// fails here (never a silent default).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "scenes/binding.hpp"
+#include "scenes/runner.hpp"
+#include "scenes/scene.hpp"
+#include "scenes/schema.hpp"
+#include "scenes_test_support.hpp"
+
+namespace {
+
+// Every key of the schema by its schema path (list items without an index).
+void collect(const scenes::KeySpec& spec, const std::string& prefix,
+             std::map<std::string, const scenes::KeySpec*>& out) {
+  for (const auto& child : spec.children) {
+    const std::string path = prefix.empty() ? child.name : prefix + "." + child.name;
+    out[path] = &child;
+    collect(child, path, out);
+  }
+}
+
+std::map<std::string, const scenes::KeySpec*> schema_keys() {
+  std::map<std::string, const scenes::KeySpec*> keys;
+  collect(scenes::scene_schema(), "", keys);
+  return keys;
+}
+
+TEST(Binding, EverySchemaChoiceIsBoundAndEveryTextMapsBothWays) {
+  std::map<std::string, const scenes::choices::Binding*> bindings;
+  for (const auto& binding : scenes::choices::all()) {
+    EXPECT_TRUE(bindings.emplace(std::string(binding.key), &binding).second)
+        << "bound twice: " << binding.key;
+  }
+  std::size_t choice_keys = 0;
+  for (const auto& [path, spec] : schema_keys()) {
+    if (spec->kind != scenes::KeyKind::kEnum) continue;
+    ++choice_keys;
+    const auto it = bindings.find(path);
+    ASSERT_NE(it, bindings.end()) << "the schema choice " << path
+                                  << " has no binding in scenes/src/binding.cpp";
+    const std::set<std::string> schema(spec->choices.begin(), spec->choices.end());
+    const std::set<std::string> bound(it->second->texts.begin(), it->second->texts.end());
+    EXPECT_EQ(bound, schema) << path << ": the binding's texts differ from the schema's choices";
+    EXPECT_EQ(bound.size(), it->second->texts.size()) << path << ": a text bound twice";
+    for (const auto& text : spec->choices) EXPECT_TRUE(it->second->round_trips(text)) << path << ": " << text;
+  }
+  // No binding for a key the schema does not have (a renamed key would leave one behind).
+  const auto keys = schema_keys();
+  for (const auto& binding : scenes::choices::all()) {
+    const auto it = keys.find(std::string(binding.key));
+    ASSERT_NE(it, keys.end()) << "binding for a key not in the schema: " << binding.key;
+    EXPECT_EQ(it->second->kind, scenes::KeyKind::kEnum) << binding.key;
+  }
+  EXPECT_EQ(choice_keys, scenes::choices::all().size());
+}
+
+// A text the table lacks is an error naming the key, not a default.
+TEST(Binding, AnUnboundTextIsAnErrorNamingTheKey) {
+  try {
+    (void)scenes::choices::controller.value("autopilot");
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("control.controller"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("autopilot"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(scenes::choices::controller.value("los_track"), engine::ControlMode::los_track);
+  EXPECT_EQ(scenes::choices::mesh_up_axis.value("z_down"), assets::Axis::kNegZ);
+  EXPECT_EQ(scenes::choices::squat.value("none"), engine::SquatFormula::kNone);
+}
+
+// Scenes that between them take every branch of the conversion.
+std::vector<scenes::Scene> scenes_reading_every_key() {
+  std::vector<scenes::Scene> out;
+  for (const auto& entry : std::filesystem::directory_iterator(scenes_test::source_dir() / "scenes")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || name.find(".sweep.") != std::string::npos) continue;
+    out.push_back(scenes::load_scene(entry.path()));
+  }
+  // A scheduled controller with rows, an arc in the centreline, a derivatives file.
+  out.push_back(scenes::parse_scene(
+      "format: 1\ncontrol:\n  controller: scheduled\n  schedule: {points: [{time_s: 0, rudder_deg: 5}]}\n"
+      "canal:\n  centreline: [{kind: straight, length_m: 3000}, {kind: arc, radius_m: 3000, turn_deg: 10}]\n"
+      "ship:\n  hydro: {model: derivatives_csv, derivatives_file: hydro/data/matsumura_derivatives.csv}\n",
+      "t.yaml", scenes_test::source_dir()));
+  // A grounded start and a non-positive GM, each acknowledged.
+  out.push_back(scenes::parse_scene(
+      "format: 1\ncanal: {depth_m: 18.5}\ninitial: {allow_grounded_start: true}\n"
+      "ship: {gm_m: 0, acknowledge_nonpositive_gm: true}\n",
+      "t.yaml", "."));
+  return out;
+}
+
+TEST(Binding, TheConversionReadsEverySchemaKey) {
+  std::set<std::string> read;
+  for (const auto& scene : scenes_reading_every_key()) {
+    read.insert(scene.document.read_keys.begin(), scene.document.read_keys.end());
+  }
+  // Read by the validator itself (the format version), by the outputs (the scene's name), or by no one
+  // (the description is a note for readers of the file).
+  const std::set<std::string> elsewhere = {"format", "name", "description"};
+  for (const auto& [path, spec] : schema_keys()) {
+    if (spec->kind == scenes::KeyKind::kSection || spec->kind == scenes::KeyKind::kSectionList) continue;
+    if (elsewhere.count(path)) continue;
+    EXPECT_TRUE(read.count(path)) << "the schema key " << path
+                                  << " is never read by the conversion (scene.cpp)";
+  }
+}
+
+// Every scene key the engine's field names map to is a key of the schema.
+TEST(Binding, EngineFieldsMapToSceneKeys) {
+  for (const auto& key : scenes::engine_field_keys()) {
+    EXPECT_NE(scenes::find_key(scenes::scene_schema(), std::string(key.scene_key)), nullptr)
+        << key.field << " -> " << key.scene_key;
+  }
+  EXPECT_EQ(scenes::scene_key_message("ship.L_m = -1: expected a finite value > 0"),
+            "ship.length_m = -1: expected a finite value > 0");
+  EXPECT_EQ(scenes::scene_key_message("control.max_command_rad = 2: expected 0 < max_command_rad <= pi/2"),
+            "control.max_command_deg (in rad) = 2: expected 0 < max_command_rad <= pi/2");
+  EXPECT_EQ(scenes::scene_key_message("control.schedule.points[2].time_s = 1: expected"),
+            "control.schedule.points[2].time_s = 1: expected");
+  EXPECT_EQ(scenes::scene_key_message("ship.Cbx = 1"), "ship.Cbx = 1");  // no known field: as it was
+}
+
+// An engine check the scene validator leaves to the engine (Cw >= Cb) names the scene key.
+TEST(Binding, EngineErrorsNameTheSceneKey) {
+  const scenes::Scene scene = scenes::parse_scene(
+      "format: 1\nship: {block_coefficient: 0.8, waterplane_coefficient: 0.7}\nrun: {duration_s: 1}\n",
+      "t.yaml", ".");
+  try {
+    (void)scenes::run_scene(scene);
+    FAIL() << "no error";
+  } catch (const engine::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("ship.waterplane_coefficient = 0.7", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
