@@ -167,7 +167,7 @@ std::string summary_problem(const scenes::RunReport& report, const scenes::Scene
   static const std::set<StopReason> kStops{
       StopReason::kDuration,  StopReason::kLimitLine, StopReason::kYawRateLimit, StopReason::kMaxDistance,
       StopReason::kCollision, StopReason::kGrounding, StopReason::kCanalEnd};
-  const scenes::RunSummary& s = report.summary;
+  const scenes::RunOutcome& s = report.summary;
   if (s.status == RunStatus::kOk) {
     if (!kStops.count(s.stop_reason))
       return std::string("status ok with an unexpected stop reason '") + to_string(s.stop_reason) + "'";

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "command.hpp"
+#include "hydro/stop_reason.hpp"
 #include "scenes/sweep.hpp"
 
 namespace {
@@ -69,7 +70,7 @@ int run_table(const std::vector<std::string>& arguments) {
     row.steering_percent = cell_number(r, table.column("steering_percent"));
     row.stop_reason = r[table.column("stop_reason")];
     row.inside = r[table.column("limit_line")] == "0" && r[table.column("collision")] == "0" &&
-                 row.stop_reason != "yaw_rate_limit";
+                 row.stop_reason != to_string(hydro::StopReason::kYawRateLimit);
     rows.push_back(row);
   }
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "scenes/sweep.hpp"
 #include "scenes/timeseries.hpp"
@@ -26,6 +27,41 @@ std::string timeseries_csv(const TimeSeries& timeseries) {
   }
   return text;
 }
+
+namespace {
+
+// One line per stop reason for the docs (a switch: a new reason without its line does not compile cleanly).
+const char* stop_reason_meaning(StopReason reason) {
+  switch (reason) {
+    case StopReason::kDuration:
+      return "`run.duration_s` reached";
+    case StopReason::kLimitLine:
+      return "abs(y) > b/2 - B (`run.stop.at_limit_line`)";
+    case StopReason::kYawRateLimit:
+      return "abs(r) > `run.stop.max_yaw_rate_deg_s`";
+    case StopReason::kMaxDistance:
+      return "`run.stop.max_distance_m` (or `_L`) travelled along the canal";
+    case StopReason::kCollision:
+      return "a bank contact began (`run.stop.on_collision`)";
+    case StopReason::kGrounding:
+      return "a bed contact began (`run.stop.on_grounding`)";
+    case StopReason::kCanalEnd:
+      return "the station passed the canal's end (`run.stop.at_canal_end`)";
+    case StopReason::kDeadInWater:
+      return "u <= 0 after the full-astern order (`run.stop.when_dead_in_water`)";
+    case StopReason::kNonFinite:
+      return "fault: a NaN or infinity in the state or the applied forces (status failed)";
+    case StopReason::kDivergence:
+      return "fault: speed, yaw rate or roll beyond `run.guards` (status failed)";
+    case StopReason::kPenetration:
+      return "fault: a hull contact deeper than `run.guards.max_penetration_m` (status failed)";
+    case StopReason::kInterrupted:
+      return "SIGINT or SIGTERM stopped the run after the step in progress (status interrupted)";
+  }
+  return "";
+}
+
+}  // namespace
 
 std::string outputs_markdown() {
   std::string md =
@@ -55,6 +91,25 @@ std::string outputs_markdown() {
     md += "| `" + std::string(f.name) + "` | " + std::string(f.unit) + " | " + std::string(f.description) +
           " |\n";
   }
+  md +=
+      "\n### stop_reason\n\n"
+      "| stop_reason | meaning |\n"
+      "| --- | --- |\n";
+  for (int i = 0; i <= static_cast<int>(StopReason::kInterrupted); ++i) {
+    const auto reason = static_cast<StopReason>(i);
+    md += "| `" + std::string(to_string(reason)) + "` | " + stop_reason_meaning(reason) + " |\n";
+  }
+  md +=
+      "\n## events.json\n\n"
+      "An array of events in time order, each with `time_s` (s), `kind`, `station_m` and `offset_m` (m, of "
+      "G) "
+      "and a readable `detail`; a fault's event also carries the `failure` block of summary.json. Kinds: ";
+  const EventKind kinds[] = {EventKind::kCollision, EventKind::kGrounding,  EventKind::kLimitLine,
+                             EventKind::kNonFinite, EventKind::kDivergence, EventKind::kPenetration};
+  for (std::size_t i = 0; i < std::size(kinds); ++i) {
+    md += std::string(i ? ", " : "") + "`" + to_string(kinds[i]) + "`";
+  }
+  md += " (the last three are faults, named by their stop reason).\n";
   return md;
 }
 

@@ -47,7 +47,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   const double L = config.ship.L_m, B = config.ship.B_m;
   const double half_width_m = config.canal.width_m / 2;
   RunReport report;
-  RunSummary& s = report.summary;
+  RunOutcome& s = report.summary;
   s.engine = EngineKind::kReference;
   s.stop_reason = result.stop_reason;
   s.duration_s = result.stop_time_s;
@@ -143,7 +143,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   const engine::RunSummary& r = result.summary;
 
   RunReport report;
-  RunSummary& s = report.summary;
+  RunOutcome& s = report.summary;
   s.engine = EngineKind::kBullet;
   s.stop_reason = r.stop_reason;
   s.duration_s = r.stop_time_s;
@@ -350,7 +350,7 @@ const std::vector<std::string>& summary_columns() {
   return columns;
 }
 
-std::vector<std::string> summary_values(const RunSummary& s) {
+std::vector<std::string> summary_values(const RunOutcome& s) {
   return {to_string(s.engine),        to_string(s.stop_reason),         fixed(s.duration_s, 3),
           fixed(s.stop_station_m, 3), fixed(s.stop_offset_m, 4),        fixed(s.stop_heading_deg, 4),
           fixed(s.max_sway_m, 4),     fixed(s.max_sway_station_m, 3),   fixed(s.max_sway_x_over_L, 4),
@@ -360,7 +360,7 @@ std::vector<std::string> summary_values(const RunSummary& s) {
 }
 
 nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene) {
-  const RunSummary& s = report.summary;
+  const RunOutcome& s = report.summary;
   nlohmann::ordered_json j;
   j["scene"] = scene.document.text("name");
   j["scene_file"] = scene.document.source_name;

@@ -129,6 +129,7 @@ struct Fault {
   ShipState last_good;   // at the end of step `step - 1` (the initial state for step 1)
 };
 
+// The engine's own measurements of a run (the scenes layer turns them into its RunOutcome, summary.json).
 struct RunSummary {
   bool stopped = false;
   StopReason stop_reason = StopReason::kDuration;

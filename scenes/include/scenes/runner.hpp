@@ -26,7 +26,7 @@ using engine::StopReason;
 // How a run ended (summary.json's "status": the text of to_string).
 enum class RunStatus {
   kOk,           // "ok": a stop condition ended the run
-  kFailed,       // "failed": a numerical fault (RunSummary::failure says which)
+  kFailed,       // "failed": a numerical fault (RunOutcome::failure says which)
   kInterrupted,  // "interrupted": RunOptions::cancel was set; the run stopped after the step in progress
 };
 const char* to_string(RunStatus status);
@@ -52,8 +52,10 @@ struct RunFailure {
   engine::ShipState last_good;  // at the end of the step before (SI)
 };
 
-// Per-run numbers (the sweep's columns). NaN = not computed by the engine used.
-struct RunSummary {
+// How a run ended and its per-run numbers, the same for both engines: what summary.json and a sweep's
+// results.csv hold (built from engine::RunSummary, the Bullet engine's own measurements, or from the
+// reference integrator's result). NaN = not computed by the engine used.
+struct RunOutcome {
   EngineKind engine = EngineKind::kBullet;
   RunStatus status = RunStatus::kOk;
   std::optional<RunFailure> failure;                               // set when status is kFailed
@@ -80,7 +82,7 @@ struct RunSummary {
 struct RunReport {
   TimeSeries timeseries;
   std::vector<RunEvent> events;
-  RunSummary summary;
+  RunOutcome summary;                 // summary.json
   std::vector<std::string> warnings;  // model-range notes (e.g. wall table extrapolated)
 };
 
@@ -123,6 +125,6 @@ const std::vector<SummaryField>& summary_fields();
 // The summary's columns in results.csv order, and one case's values formatted for it (fixed precision, so
 // results are byte-identical however the sweep was split).
 const std::vector<std::string>& summary_columns();
-std::vector<std::string> summary_values(const RunSummary& summary);
+std::vector<std::string> summary_values(const RunOutcome& summary);
 
 }  // namespace scenes
