@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
       problem = summary_problem(report, scene);
       if (problem.empty()) {
         // The summary must also serialise (summary.json): a throw here is a finding too.
-        (void)scenes::summary_json(report, scene).dump();
+        (void)scenes::summary_json(report, scene);
         ++outcomes[std::string(to_string(report.summary.status)) + ": " +
                    to_string(report.summary.failure ? report.summary.failure->reason
                                                     : report.summary.stop_reason)];

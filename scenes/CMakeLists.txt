@@ -15,5 +15,6 @@ add_library(scenes STATIC
   src/binding.cpp
 )
 target_include_directories(scenes PUBLIC include)
-target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+# yaml-cpp and nlohmann_json stay private: no public header of scenes names their types.
+target_link_libraries(scenes PUBLIC engine hydro Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 shipsim_warnings(scenes)

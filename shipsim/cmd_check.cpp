@@ -56,8 +56,8 @@ int run_check(const std::vector<std::string>& arguments) {
     out["valid"] = true;
     out["status"] = to_string(s.status);
     out["clear"] = !event && s.status == scenes::RunStatus::kOk;
-    out["summary"] = scenes::summary_json(report, scene);
-    out["events"] = scenes::events_json(report);
+    out["summary"] = nlohmann::ordered_json::parse(scenes::summary_json(report, scene));
+    out["events"] = nlohmann::ordered_json::parse(scenes::events_json(report));
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << "scene " << scene.document.text("name") << " (" << to_string(s.engine) << " engine): "

@@ -1,5 +1,7 @@
 #include "scenes/document.hpp"
 
+#include "document_tree.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -161,7 +163,7 @@ class Validator {
     for (const auto& child : spec.children) {
       const std::string key_path = path.empty() ? child.name : path + "." + child.name;
       if (auto it = given.find(child.name); it != given.end()) {
-        document_.marks[key_path] = given_marks[child.name];
+        document_.tree->marks[key_path] = given_marks[child.name];
         document_.given.push_back(key_path);
         YAML::Node value = this->value(it->second, child, key_path, given_marks[child.name]);
         if (value.IsDefined() && !value.IsNull()) {  // value() returns a null Node for an invalid value
@@ -214,7 +216,7 @@ class Validator {
         for (std::size_t i = 0; i < node.size(); ++i) {
           const std::string item_path = path + "[" + std::to_string(i) + "]";
           const YAML::Node item = node[i];
-          document_.marks[item_path] = item.Mark();
+          document_.tree->marks[item_path] = item.Mark();
           out.push_back(section(item, spec, item_path, item.Mark().line >= 0 ? item.Mark() : at));
         }
         return out;
@@ -511,18 +513,22 @@ std::string schema_path(const std::string& path) {
   return out;
 }
 
-}  // namespace
-
-YAML::Node Document::at(const std::string& path) const {
-  read_keys.insert(schema_path(path));
-  YAML::Node node = find_node(resolved, path);
+// The value at a key path (must exist in the resolved tree).
+YAML::Node at(const Document& document, const std::string& path) {
+  document.read_keys.insert(schema_path(path));
+  YAML::Node node =
+      document.tree ? find_node(document.tree->resolved, path) : YAML::Node(YAML::NodeType::Undefined);
   if (!node.IsDefined()) throw std::out_of_range("scene key not in the resolved scene: " + path);
   return node;
 }
 
+}  // namespace
+
+std::size_t Document::size(const std::string& path) const { return at(*this, path).size(); }
+
 bool Document::has(const std::string& path) const {
   read_keys.insert(schema_path(path));
-  return find_node(resolved, path).IsDefined();
+  return tree && find_node(tree->resolved, path).IsDefined();
 }
 
 bool Document::was_given(const std::string& path) const {
@@ -532,7 +538,7 @@ bool Document::was_given(const std::string& path) const {
 
 double Document::number(const std::string& path) const {
   double value = 0;
-  const std::string text = at(path).Scalar();
+  const std::string text = at(*this, path).Scalar();
   if (parse_double(text, value) != NumberParse::kOk) {
     throw std::invalid_argument("scene key " + path + " is not a number: " + text);
   }
@@ -541,9 +547,9 @@ double Document::number(const std::string& path) const {
 
 int Document::integer(const std::string& path) const { return static_cast<int>(std::lround(number(path))); }
 
-bool Document::boolean(const std::string& path) const { return at(path).Scalar() == "true"; }
+bool Document::boolean(const std::string& path) const { return at(*this, path).Scalar() == "true"; }
 
-std::string Document::text(const std::string& path) const { return at(path).Scalar(); }
+std::string Document::text(const std::string& path) const { return at(*this, path).Scalar(); }
 
 std::filesystem::path Document::file(const std::string& path) const {
   std::filesystem::path value(text(path));
@@ -558,7 +564,8 @@ Diagnostic Document::diagnostic(const std::string& path, const std::string& mess
   // The key's own position, or the nearest enclosing one that was given.
   std::string probe = path;
   while (!probe.empty()) {
-    if (auto it = marks.find(probe); it != marks.end() && it->second.line >= 0) {
+    if (!tree) break;
+    if (auto it = tree->marks.find(probe); it != tree->marks.end() && it->second.line >= 0) {
       diagnostic.line = it->second.line + 1;
       diagnostic.column = it->second.column + 1;
       break;
@@ -573,6 +580,7 @@ Document parse_document(const std::string& text, const std::string& source_name,
                         const std::filesystem::path& directory, const KeySpec& schema,
                         const std::vector<Override>& overrides, bool keep_going) {
   Document document;
+  document.tree = std::make_shared<DocumentTree>();
   document.source_name = source_name;
   document.directory = directory;
   std::vector<Diagnostic> diagnostics;
@@ -610,7 +618,7 @@ Document parse_document(const std::string& text, const std::string& source_name,
     apply_override(root, override_value, schema, diagnostics, source_name);
   }
   Validator validator(document, schema, diagnostics);
-  document.resolved = validator.section(root, schema, "", root.Mark());
+  document.tree->resolved = validator.section(root, schema, "", root.Mark());
   if (!diagnostics.empty()) {
     // In file order; positionless ones (sweep overrides, missing keys) first.
     std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
@@ -633,6 +641,8 @@ Document load_document(const std::filesystem::path& path, const KeySpec& schema,
   text << in.rdbuf();
   return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides, keep_going);
 }
+
+std::string Document::resolved_text() const { return tree ? emit_yaml(tree->resolved) : std::string(); }
 
 std::string emit_yaml(const YAML::Node& node) {
   YAML::Emitter out;

@@ -132,8 +132,8 @@ void write_run_outputs(const Scene& scene, const RunReport& report, const std::f
   write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
   if (scene.write_timeseries)
     write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
-  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report).dump(2) + "\n");
-  write_file_atomically(out_dir / "summary.json", summary_json(report, scene).dump(2) + "\n");
+  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report) + "\n");
+  write_file_atomically(out_dir / "summary.json", summary_json(report, scene) + "\n");
 }
 
 }  // namespace scenes

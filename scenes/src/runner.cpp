@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "hydro/units.hpp"
 
 #include "engine/simulation.hpp"
@@ -359,7 +361,7 @@ std::vector<std::string> summary_values(const RunOutcome& s) {
           s.collision ? "1" : "0",    s.grounding ? "1" : "0"};
 }
 
-nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene) {
+std::string summary_json(const RunReport& report, const Scene& scene) {
   const RunOutcome& s = report.summary;
   nlohmann::ordered_json j;
   j["scene"] = scene.document.text("name");
@@ -386,10 +388,10 @@ nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene)
   j["grounding"] = s.grounding;
   j["event_count"] = report.events.size();
   j["warnings"] = report.warnings;
-  return j;
+  return j.dump(2);
 }
 
-nlohmann::ordered_json events_json(const RunReport& report) {
+std::string events_json(const RunReport& report) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const auto& e : report.events) {
     events.push_back({{"time_s", e.time_s},
@@ -404,7 +406,7 @@ nlohmann::ordered_json events_json(const RunReport& report) {
       events.back()["failure"] = failure_json(*failure);
     }
   }
-  return events;
+  return events.dump(2);
 }
 
 }  // namespace scenes

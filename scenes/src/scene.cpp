@@ -8,6 +8,7 @@
 
 #include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
+#include "document_tree.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
 #include "scenes/binding.hpp"
@@ -330,9 +331,8 @@ void convert(Scene& scene, Checks& checks) {
   canal.solid_thickness_m = d.number("canal.solid_thickness_m");
   canal.start_xy_m = {d.number("canal.start_x_m"), d.number("canal.start_y_m")};
   canal.start_heading_rad = deg_to_rad(d.number("canal.start_heading_deg"));
-  const YAML::Node centreline = d.at("canal.centreline");
   double total_length_m = 0;
-  for (std::size_t i = 0; i < centreline.size(); ++i) {
+  for (std::size_t i = 0; i < d.size("canal.centreline"); ++i) {
     const std::string p = "canal.centreline[" + std::to_string(i) + "]";
     const bool arc = choices::centreline_kind.value(d.text(p + ".kind")) == engine::CanalSegment::Kind::arc;
     if (arc) {
@@ -434,8 +434,7 @@ void convert(Scene& scene, Checks& checks) {
     }
   }
   control.schedule.interpolation = choice(d, choices::schedule_interpolation);
-  const YAML::Node points = d.at("control.schedule.points");
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < d.size("control.schedule.points"); ++i) {
     const std::string p = "control.schedule.points[" + std::to_string(i) + "]";
     engine::SchedulePoint point;
     point.time_s = d.number(p + ".time_s");
@@ -604,7 +603,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name,
 
 std::string resolved_yaml(const Scene& scene,
                           const std::vector<std::pair<std::filesystem::path, std::string>>& rename) {
-  YAML::Node tree = YAML::Clone(scene.document.resolved);
+  YAML::Node tree = YAML::Clone(scene.document.tree->resolved);
   for (const char* key :
        {"ship.hydro.derivatives_file", "ship.hull.mesh_file", "ship.hull.collision_mesh_file"}) {
     if (!scene.document.has(key)) continue;

@@ -44,6 +44,7 @@ add_library(fuzz_parsers STATIC
   ${SHIPSIM_ROOT}/hydro/src/nasu_hull.cpp
   ${SHIPSIM_ROOT}/hydro/src/nomoto.cpp
   ${SHIPSIM_ROOT}/hydro/src/reference_integrator.cpp
+  ${SHIPSIM_ROOT}/hydro/src/stop_reason.cpp
   ${SHIPSIM_ROOT}/hydro/src/wall_effect.cpp
   ${SHIPSIM_ROOT}/assets/src/hull_asset.cpp
   ${SHIPSIM_ROOT}/assets/src/hull_generator.cpp
@@ -54,6 +55,8 @@ add_library(fuzz_parsers STATIC
   ${SHIPSIM_ROOT}/scenes/src/document.cpp
   ${SHIPSIM_ROOT}/scenes/src/schema.cpp
   ${SHIPSIM_ROOT}/scenes/src/scene.cpp
+  ${SHIPSIM_ROOT}/scenes/src/binding.cpp
+  ${SHIPSIM_ROOT}/scenes/src/timeseries.cpp
 )
 target_include_directories(fuzz_parsers PUBLIC
   ${SHIPSIM_ROOT}/hydro/include ${SHIPSIM_ROOT}/assets/include ${SHIPSIM_ROOT}/engine/include

@@ -66,7 +66,7 @@ TEST(Outcome, NormalRunIsOk) {
   const scenes::RunReport report = scenes::run_scene(scene);
   EXPECT_EQ(report.summary.status, scenes::RunStatus::kOk);
   EXPECT_FALSE(report.summary.failure.has_value());
-  const auto json = scenes::summary_json(report, scene);
+  const auto json = nlohmann::json::parse(scenes::summary_json(report, scene));
   EXPECT_EQ(json["status"], "ok");
   EXPECT_FALSE(json.contains("failure"));
   EXPECT_EQ(report.timeseries.rows.size(), 21u);
@@ -172,7 +172,7 @@ TEST(Outcome, WallTableOutsideItsRangeIsReportedOnce) {
   std::size_t notes = 0;
   for (const auto& warning : report.warnings) notes += warning.find("|y/B| > 1.4") != std::string::npos;
   EXPECT_EQ(notes, 1u);
-  const auto json = scenes::summary_json(report, scene);
+  const auto json = nlohmann::json::parse(scenes::summary_json(report, scene));
   std::size_t in_summary = 0;
   for (const auto& warning : json["warnings"]) {
     in_summary += warning.get<std::string>().find("|y/B| > 1.4") != std::string::npos;
@@ -231,7 +231,7 @@ TEST(Outcome, CancelledRunIsInterrupted) {
   EXPECT_EQ(report.summary.stop_reason, scenes::StopReason::kInterrupted);
   EXPECT_NEAR(report.summary.duration_s, 0.05, 1e-12) << "one step";
   EXPECT_EQ(report.timeseries.rows.size(), 1u) << "the initial sample";
-  EXPECT_EQ(scenes::summary_json(report, scene)["status"], "interrupted");
+  EXPECT_EQ(nlohmann::json::parse(scenes::summary_json(report, scene))["status"], "interrupted");
 }
 
 // A cancelled sweep records no case it did not finish; --resume then gives the uninterrupted results.

@@ -84,7 +84,7 @@ TEST(Timeseries, RenderReadsOnlyColumnsOfTheTable) {
 // summary_json writes exactly the documented fields, in their order ("failure" only when failed).
 TEST(Timeseries, SummaryJsonWritesTheDocumentedFields) {
   const scenes::Scene scene = scene_from("format: 1\nrun: {duration_s: 5}\n");
-  const auto json = scenes::summary_json(scenes::run_scene(scene), scene);
+  const auto json = nlohmann::ordered_json::parse(scenes::summary_json(scenes::run_scene(scene), scene));
   std::vector<std::string> keys, documented;
   for (const auto& item : json.items()) keys.push_back(item.key());
   for (const auto& field : scenes::summary_fields()) {

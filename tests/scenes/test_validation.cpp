@@ -183,7 +183,7 @@ TEST(Resolved, EveryDefaultIsFilledAndItRoundTrips) {
   EXPECT_FALSE(d.has("canal.width_B"));  // an alternative without a default stays absent
   const std::string text = scenes::resolved_yaml(scene);
   const auto again = scenes::parse_scene(text, "resolved.yaml", ".");
-  EXPECT_EQ(scenes::emit_yaml(again.document.resolved), scenes::emit_yaml(scene.document.resolved));
+  EXPECT_EQ(again.document.resolved_text(), scene.document.resolved_text());
   EXPECT_EQ(again.document.given.size(), again.document.given.size());
 }
 

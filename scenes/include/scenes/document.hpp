@@ -2,10 +2,8 @@
 // Parsing and validating a scene file against the schema (schema.hpp). The result is the resolved document:
 // every key of the format present, defaults filled in, so writing it back out reproduces the run exactly.
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
-#include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,21 +20,23 @@ struct Override {
   std::string origin;  // where it came from, for messages (e.g. "sweep.yaml: axis canal.width_B")
 };
 
+// The resolved YAML tree and the given values' positions (scenes/src/document_tree.hpp, private).
+struct DocumentTree;
+
 // A validated document: the resolved tree and where each given value stood in the file.
 struct Document {
-  std::string source_name;                  // the file as named in messages
-  std::filesystem::path directory;          // folder relative paths are resolved against
-  YAML::Node resolved;                      // defaults filled; keys in schema order
-  std::map<std::string, YAML::Mark> marks;  // key path -> position of the given value (absent: a default)
-  std::vector<std::string> given;           // key paths the file (or an override) stated explicitly
+  std::string source_name;             // the file as named in messages
+  std::filesystem::path directory;     // folder relative paths are resolved against
+  std::shared_ptr<DocumentTree> tree;  // the resolved tree (defaults filled, keys in schema order), marks
+  std::vector<std::string> given;      // key paths the file (or an override) stated explicitly
   // With keep_going: the format errors found (an invalid value's default stands in for it in `resolved`).
   std::vector<Diagnostic> format_errors;
-  // The schema paths (list indices dropped: "canal.centreline.kind") of every key read through at / has /
+  // The schema paths (list indices dropped: "canal.centreline.kind") of every key read through size / has /
   // was_given and the typed readers: test_scenes checks that the conversion reads every key of the schema.
   mutable std::set<std::string> read_keys;
 
-  // The value at a key path (must exist in the resolved tree).
-  YAML::Node at(const std::string& path) const;
+  // The number of items of a list key (which must exist in the resolved tree).
+  std::size_t size(const std::string& path) const;
   bool has(const std::string& path) const;
   bool was_given(const std::string& path) const;
   double number(const std::string& path) const;
@@ -47,6 +47,8 @@ struct Document {
   std::filesystem::path file(const std::string& path) const;
   // A diagnostic positioned at the key (or at its section when the value was a default).
   Diagnostic diagnostic(const std::string& path, const std::string& message) const;
+  // The resolved tree as YAML text, block style.
+  std::string resolved_text() const;
 };
 
 // Parses YAML text and validates it against `schema`: unknown keys (with a "did you mean"), wrong types,
@@ -61,9 +63,6 @@ Document parse_document(const std::string& text, const std::string& source_name,
 // Reads the file (a SceneError naming it if it cannot be read) and parses it.
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
                        const std::vector<Override>& overrides = {}, bool keep_going = false);
-
-// The YAML text of a node, block style.
-std::string emit_yaml(const YAML::Node& node);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);

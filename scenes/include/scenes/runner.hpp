@@ -2,8 +2,6 @@
 // Running a scene: one function for both integrators (the Bullet engine and the reference integrator), with
 // one report shape (time series, events, summary) that shipsim run / check / sweep write out.
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -105,13 +103,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options = {});
 // state at t = 0.550 s: x ... m, ..." (the fault event's detail, the sweep's message).
 std::string failure_text(const RunFailure& failure);
 
-// The summary as JSON (units in the names), with the scene's name and engine, "status" ("ok", "failed",
-// "interrupted") and, when failed, "failure": {reason, quantity, step, time_s, value, bound, detail,
-// last_good_state: {t_s, x_m, ..., heading_deg, u_m_s, ..., r_deg_s, rudder_deg}}; a non-finite value is
-// written as the string "nan", "inf" or "-inf" (JSON has no NaN).
-nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene);
-// The events as a JSON array; a failed run's fault event also carries "failure" (as in summary_json).
-nlohmann::ordered_json events_json(const RunReport& report);
+// The summary as JSON text, indented by 2, no final newline (units in the names): the scene's name and
+// engine, "status" ("ok", "failed", "interrupted") and, when failed, "failure": {reason, quantity, step,
+// time_s, value, bound, detail, last_good_state: {t_s, x_m, ..., heading_deg, u_m_s, ..., r_deg_s,
+// rudder_deg}}; a non-finite value is written as the string "nan", "inf" or "-inf" (JSON has no NaN). The
+// fields are listed, in order, by summary_fields() (docs/timeseries.md).
+std::string summary_json(const RunReport& report, const Scene& scene);
+// The events as a JSON array (text, as summary_json); a failed run's fault event also carries "failure".
+std::string events_json(const RunReport& report);
 
 // One field of summary.json, for docs/timeseries.md (a test checks summary_json writes exactly these, in
 // this order; "failure" only when failed).
