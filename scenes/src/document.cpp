@@ -515,7 +515,7 @@ std::string schema_path(const std::string& path) {
 
 // The value at a key path (must exist in the resolved tree).
 YAML::Node at(const Document& document, const std::string& path) {
-  document.read_keys.insert(schema_path(path));
+  if (document.recording != nullptr) document.recording->insert(schema_path(path));
   YAML::Node node =
       document.tree ? find_node(document.tree->resolved, path) : YAML::Node(YAML::NodeType::Undefined);
   if (!node.IsDefined()) throw std::out_of_range("scene key not in the resolved scene: " + path);
@@ -527,12 +527,12 @@ YAML::Node at(const Document& document, const std::string& path) {
 std::size_t Document::size(const std::string& path) const { return at(*this, path).size(); }
 
 bool Document::has(const std::string& path) const {
-  read_keys.insert(schema_path(path));
+  if (recording != nullptr) recording->insert(schema_path(path));
   return tree && find_node(tree->resolved, path).IsDefined();
 }
 
 bool Document::was_given(const std::string& path) const {
-  read_keys.insert(schema_path(path));
+  if (recording != nullptr) recording->insert(schema_path(path));
   return std::find(given.begin(), given.end(), path) != given.end();
 }
 

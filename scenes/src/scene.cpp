@@ -561,12 +561,16 @@ Scene finish(Document document) {
   scene.document = std::move(document);
   Checks checks(scene.document);
   std::vector<Diagnostic> errors = scene.document.format_errors;
+  // The conversion records the keys it reads (Document::read_keys); nothing records after it.
+  scene.document.recording = &scene.document.read_keys;
   try {
     convert(scene, checks);
   } catch (const std::exception&) {
+    scene.document.recording = nullptr;
     // A format error left the document too broken for the consistency checks; the format errors stand.
     if (errors.empty()) throw;
   }
+  scene.document.recording = nullptr;
   // Consistency errors on keys that already have a format error would only repeat it (or judge a default).
   for (const auto& diagnostic : checks.diagnostics()) {
     const bool repeated = std::any_of(errors.begin(), errors.end(), [&](const Diagnostic& e) {

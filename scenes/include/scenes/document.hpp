@@ -31,9 +31,12 @@ struct Document {
   std::vector<std::string> given;      // key paths the file (or an override) stated explicitly
   // With keep_going: the format errors found (an invalid value's default stands in for it in `resolved`).
   std::vector<Diagnostic> format_errors;
-  // The schema paths (list indices dropped: "canal.centreline.kind") of every key read through size / has /
-  // was_given and the typed readers: test_scenes checks that the conversion reads every key of the schema.
-  mutable std::set<std::string> read_keys;
+  // The schema paths (list indices dropped: "canal.centreline.kind") of every key the conversion to the
+  // engine's configuration read (through size / has / was_given and the typed readers): test_scenes checks
+  // that it reads every key of the schema. Reads are recorded only while `recording` points here (the
+  // conversion sets it, scene.cpp), so a loaded Document's const readers never write.
+  std::set<std::string> read_keys;
+  std::set<std::string>* recording = nullptr;
 
   // The number of items of a list key (which must exist in the resolved tree).
   std::size_t size(const std::string& path) const;
