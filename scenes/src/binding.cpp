@@ -213,17 +213,27 @@ const std::vector<EngineFieldKey>& engine_field_keys() {
       {"control.los.lookahead_m", "control.los_track.lookahead_m", ""},
       {"control.los.track_offset_m", "control.los_track.track_offset_m", ""},
       {"control.los.pid", "control.los_track", ""},
+      // hydro/src/reference_integrator.cpp (run.engine: reference)
+      {"ReferenceModelSettings.ship.length_m", "ship.length_m", ""},
+      {"ReferenceModelSettings.ship.beam_m", "ship.breadth_m", ""},
+      {"ReferenceModelSettings.ship.draft_m", "ship.draft_m", ""},
+      {"ReferenceModelSettings.width_over_beam", "canal.width_B", ""},
+      {"ReferenceModelSettings.depth_over_draft", "canal.depth_over_draft", ""},
+      {"ReferenceModelSettings.density_kg_m3", "environment.water_density_kg_m3", ""},
+      {"ReferenceModel speed_m_s", "initial.speed_m_s", ""},
+      {"ReferenceRunSettings: start_offset_m and start_heading_rad", "initial", ""},
+      {"ReferenceRunSettings: max_time_s", "run.duration_s", ""},
   };
   return keys;
 }
 
 std::string scene_key_message(const std::string& message) {
-  // The longest field the message starts with, followed by " = ", ": ", "." or "[".
+  // The longest field the message starts with, followed by " ", ":", "." or "[".
   const EngineFieldKey* best = nullptr;
   for (const EngineFieldKey& key : engine_field_keys()) {
     if (message.compare(0, key.field.size(), key.field) != 0) continue;
     const std::string_view rest = std::string_view(message).substr(key.field.size());
-    if (!(rest.starts_with(" = ") || rest.starts_with(":") || rest.starts_with(".") || rest.starts_with("[")))
+    if (!(rest.starts_with(" ") || rest.starts_with(":") || rest.starts_with(".") || rest.starts_with("[")))
       continue;
     if (best == nullptr || key.field.size() > best->field.size()) best = &key;
   }

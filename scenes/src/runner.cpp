@@ -36,13 +36,27 @@ std::string number_text(double value) {
 
 RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   const ReferenceSetup setup = reference_setup(scene);
-  const hydro::ReferenceModel model(setup.model, setup.speed_m_s);
+  // The reference integrator's checks name its settings; the user wrote scene keys.
+  const auto model_of = [&] {
+    try {
+      return hydro::ReferenceModel(setup.model, setup.speed_m_s);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(scene_key_message(error.what()));
+    }
+  };
+  const hydro::ReferenceModel model = model_of();
   hydro::ReferenceRunSettings run = setup.run;
   const std::size_t output_every = run.record_every;
   // Every step is kept for the clearance minima; the time series is decimated afterwards.
   run.record_every = 1;
   if (options.progress) options.progress(0, run.max_time_s);
-  const hydro::ReferenceRunResult result = hydro::run_reference(model, run);
+  const hydro::ReferenceRunResult result = [&] {
+    try {
+      return hydro::run_reference(model, run);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(scene_key_message(error.what()));
+    }
+  }();
   if (options.progress) options.progress(result.stop_time_s, run.max_time_s);
 
   const auto& config = scene.config;

@@ -91,10 +91,10 @@ std::vector<scenes::Scene> scenes_reading_every_key() {
       "ship:\n  hydro: {model: derivatives_csv, derivatives_file: hydro/data/matsumura_derivatives.csv}\n",
       "t.yaml", scenes_test::source_dir()));
   // A grounded start and a non-positive GM, each acknowledged.
-  out.push_back(scenes::parse_scene(
-      "format: 1\ncanal: {depth_m: 18.5}\ninitial: {allow_grounded_start: true}\n"
-      "ship: {gm_m: 0, acknowledge_nonpositive_gm: true}\n",
-      "t.yaml", "."));
+  out.push_back(
+      scenes::parse_scene("format: 1\ncanal: {depth_m: 18.5}\ninitial: {allow_grounded_start: true}\n"
+                          "ship: {gm_m: 0, acknowledge_nonpositive_gm: true}\n",
+                          "t.yaml", "."));
   return out;
 }
 
@@ -127,6 +127,9 @@ TEST(Binding, EngineFieldsMapToSceneKeys) {
   EXPECT_EQ(scenes::scene_key_message("control.schedule.points[2].time_s = 1: expected"),
             "control.schedule.points[2].time_s = 1: expected");
   EXPECT_EQ(scenes::scene_key_message("ship.Cbx = 1"), "ship.Cbx = 1");  // no known field: as it was
+  EXPECT_EQ(
+      scenes::scene_key_message("ReferenceModelSettings.ship.beam_m must be a finite number > 0, got 0"),
+      "ship.breadth_m must be a finite number > 0, got 0");
 }
 
 // An engine check the scene validator leaves to the engine (Cw >= Cb) names the scene key.

@@ -93,8 +93,9 @@ const std::vector<Binding>& all();
 
 }  // namespace choices
 
-// An engine field (engine::ScenarioConfig, as engine::ConfigError messages name it) and the scene key that
-// sets it. si_unit is empty when the two share their unit, else the engine's unit ("rad" for a key in deg).
+// An engine field (engine::ScenarioConfig, as engine::ConfigError messages name it, or the reference
+// integrator's settings, as its std::invalid_argument messages do) and the scene key that sets it. si_unit is
+// empty when the two share their unit, else the engine's unit ("rad" for a key in deg).
 struct EngineFieldKey {
   std::string_view
       field;  // "ship.L_m", "control.max_command_rad", "ship.rudder_actuator: rudder.max_rate_rad_s"
