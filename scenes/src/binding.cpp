@@ -185,6 +185,11 @@ const std::vector<EngineFieldKey>& engine_field_keys() {
       {"ship.rudder_actuator: rudder.max_angle_rad", "ship.rudder.max_angle_deg", "rad"},
       {"ship.rudder_actuator: rudder.max_rate_rad_s", "ship.rudder.max_rate_deg_s", "rad/s"},
       {"ship.hydro.derivatives", "ship.hydro.model", ""},
+      {"ship.hydro.derivatives.m_minus_Yvdot", "ship.hydro.derivatives_file", ""},
+      {"ship.hydro.derivatives.Iz_minus_Nrdot", "ship.hydro.derivatives_file", ""},
+      {"ship.hydro.nomoto_K_per_s", "ship.hydro.nomoto.K_per_s", ""},
+      {"ship.hydro.nomoto_T_s", "ship.hydro.nomoto.T_s", ""},
+      {"ship.hydro.pivot_point_forward_of_G_over_L", "ship.hydro.nomoto.pivot_point_L", ""},
       // engine/src/simulation.cpp
       {"run.time_step_s", "run.time_step_s", ""},
       {"run.substeps", "run.substeps", ""},

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "scenes/binding.hpp"
@@ -130,6 +131,24 @@ TEST(Binding, EngineFieldsMapToSceneKeys) {
   EXPECT_EQ(
       scenes::scene_key_message("ReferenceModelSettings.ship.beam_m must be a finite number > 0, got 0"),
       "ship.breadth_m must be a finite number > 0, got 0");
+}
+
+// Every field the engine's validating constructors name in a fail(...) or require_*(...) call has its scene
+// key in the table (the source is read: a new check naming a new field without its key fails here).
+TEST(Binding, EveryFieldTheEngineChecksIsMapped) {
+  std::set<std::string> mapped;
+  for (const auto& key : scenes::engine_field_keys()) mapped.emplace(key.field);
+  const std::regex call(
+      R"re((fail|require_positive|require_non_negative|require_coefficient)\("([A-Za-z0-9_.]+)")re");
+  std::size_t found = 0;
+  for (const char* file : {"engine/src/ship_model.cpp", "engine/src/simulation.cpp"}) {
+    const std::string text = scenes_test::read_file(scenes_test::source_dir() / file);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), call); it != std::sregex_iterator(); ++it) {
+      ++found;
+      EXPECT_TRUE(mapped.count((*it)[2].str())) << file << ": " << (*it)[2].str() << " has no scene key";
+    }
+  }
+  EXPECT_GT(found, 30u);
 }
 
 // An engine check the scene validator leaves to the engine (Cw >= Cb) names the scene key.
