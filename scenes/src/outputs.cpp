@@ -110,6 +110,14 @@ std::string outputs_markdown() {
     md += std::string(i ? ", " : "") + "`" + to_string(kinds[i]) + "`";
   }
   md += " (the last three are faults, named by their stop reason).\n";
+  md +=
+      "\n## results.csv (shipsim sweep)\n\n"
+      "One row per case: `case` (its index), one column per sweep axis (named by its scene key), `status` "
+      "(`ok`, `failed` or `invalid`: the case's scene did not load), then the summary's numbers at fixed "
+      "precision (the summary.json fields of the same name; `limit_line` is `limit_line_crossed`, 0 or 1): ";
+  const auto& columns = summary_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) md += std::string(i ? ", " : "") + "`" + columns[i] + "`";
+  md += "; and `message` (a failure or the load errors).\n";
   return md;
 }
 
