@@ -12,6 +12,7 @@ add_library(hydro
   src/force_model.cpp
   src/nomoto.cpp
   src/reference_integrator.cpp
+  src/stop_reason.cpp
   src/wall_effect.cpp
 )
 target_include_directories(hydro PUBLIC include)

@@ -61,7 +61,7 @@ Json stopping_json(const scenes::StoppingTrial& trial, double L) {
   Json j;
   j["astern_order_s"] = 0;
   j["stopped"] = m.stopped;
-  j["stop_reason"] = trial.stop_reason;
+  j["stop_reason"] = to_string(trial.stop_reason);
   j["time_to_stop_s"] = m.time_to_stop_s;
   j["track_reach_m"] = m.track_reach_m;
   j["track_reach_L"] = m.track_reach_m / L;

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "scenes/sweep.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
 
@@ -26,6 +28,99 @@ std::string timeseries_csv(const TimeSeries& timeseries) {
   return text;
 }
 
+namespace {
+
+// One line per stop reason for the docs (a switch: a new reason without its line does not compile cleanly).
+const char* stop_reason_meaning(StopReason reason) {
+  switch (reason) {
+    case StopReason::kDuration:
+      return "`run.duration_s` reached";
+    case StopReason::kLimitLine:
+      return "abs(y) > b/2 - B (`run.stop.at_limit_line`)";
+    case StopReason::kYawRateLimit:
+      return "abs(r) > `run.stop.max_yaw_rate_deg_s`";
+    case StopReason::kMaxDistance:
+      return "`run.stop.max_distance_m` (or `_L`) travelled along the canal";
+    case StopReason::kCollision:
+      return "a bank contact began (`run.stop.on_collision`)";
+    case StopReason::kGrounding:
+      return "a bed contact began (`run.stop.on_grounding`)";
+    case StopReason::kCanalEnd:
+      return "the station passed the canal's end (`run.stop.at_canal_end`)";
+    case StopReason::kDeadInWater:
+      return "u <= 0 after the full-astern order (`run.stop.when_dead_in_water`)";
+    case StopReason::kNonFinite:
+      return "fault: a NaN or infinity in the state or the applied forces (status failed)";
+    case StopReason::kDivergence:
+      return "fault: speed, yaw rate or roll beyond `run.guards` (status failed)";
+    case StopReason::kPenetration:
+      return "fault: a hull contact deeper than `run.guards.max_penetration_m` (status failed)";
+    case StopReason::kInterrupted:
+      return "SIGINT or SIGTERM stopped the run after the step in progress (status interrupted)";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string outputs_markdown() {
+  std::string md =
+      "# Run outputs\n\n"
+      "<!-- Generated from scenes/src/timeseries.cpp and scenes/src/runner.cpp (scenes::outputs_markdown); "
+      "test_scenes checks it is fresh: run it with SHIPSIM_UPDATE_DOCS=1 to rewrite this file. -->\n\n"
+      "`shipsim run SCENE --out DIR` writes `timeseries.csv`, `events.json`, `summary.json` and "
+      "`scene.resolved.yaml` (scenes/include/scenes/outputs.hpp).\n\n"
+      "## timeseries.csv\n\n"
+      "One row per `outputs.interval_s`; every column name carries its unit. A cell that is not a finite "
+      "number is empty. Frames: *earth* x along the canal, y to starboard, z down (water surface z = 0); "
+      "*canal* along and across the local canal axis; *body (manoeuvring axes)* origin at G, x forward and "
+      "y starboard in the horizontal plane (rotated by the heading only), z down. The reference integrator "
+      "(`run.engine: reference`) writes the columns marked in its column, in the same order.\n\n"
+      "| column | unit | frame | bullet | reference | meaning |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
+  for (const ColumnSpec& c : timeseries_columns()) {
+    md += "| `" + std::string(c.name) + "` | " + std::string(c.unit) + " | " + std::string(c.frame) +
+          " | yes | " + (c.reference != nullptr ? "yes" : "-") + " | " + std::string(c.description) + " |\n";
+  }
+  md +=
+      "\n## summary.json\n\n"
+      "One object, in this order (units in the names; results.csv of a sweep holds the same numbers).\n\n"
+      "| field | unit | meaning |\n"
+      "| --- | --- | --- |\n";
+  for (const SummaryField& f : summary_fields()) {
+    md += "| `" + std::string(f.name) + "` | " + std::string(f.unit) + " | " + std::string(f.description) +
+          " |\n";
+  }
+  md +=
+      "\n### stop_reason\n\n"
+      "| stop_reason | meaning |\n"
+      "| --- | --- |\n";
+  for (int i = 0; i <= static_cast<int>(StopReason::kInterrupted); ++i) {
+    const auto reason = static_cast<StopReason>(i);
+    md += "| `" + std::string(to_string(reason)) + "` | " + stop_reason_meaning(reason) + " |\n";
+  }
+  md +=
+      "\n## events.json\n\n"
+      "An array of events in time order, each with `time_s` (s), `kind`, `station_m` and `offset_m` (m, of "
+      "G) "
+      "and a readable `detail`; a fault's event also carries the `failure` block of summary.json. Kinds: ";
+  const EventKind kinds[] = {EventKind::kCollision, EventKind::kGrounding,  EventKind::kLimitLine,
+                             EventKind::kNonFinite, EventKind::kDivergence, EventKind::kPenetration};
+  for (std::size_t i = 0; i < std::size(kinds); ++i) {
+    md += std::string(i ? ", " : "") + "`" + to_string(kinds[i]) + "`";
+  }
+  md += " (the last three are faults, named by their stop reason).\n";
+  md +=
+      "\n## results.csv (shipsim sweep)\n\n"
+      "One row per case: `case` (its index), one column per sweep axis (named by its scene key), `status` "
+      "(`ok`, `failed` or `invalid`: the case's scene did not load), then the summary's numbers at fixed "
+      "precision (the summary.json fields of the same name; `limit_line` is `limit_line_crossed`, 0 or 1): ";
+  const auto& columns = summary_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) md += std::string(i ? ", " : "") + "`" + columns[i] + "`";
+  md += "; and `message` (a failure or the load errors).\n";
+  return md;
+}
+
 void write_run_outputs(const Scene& scene, const RunReport& report, const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
   // A stale summary would make a half-rewritten folder look complete.
@@ -45,8 +140,8 @@ void write_run_outputs(const Scene& scene, const RunReport& report, const std::f
   write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
   if (scene.write_timeseries)
     write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
-  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report).dump(2) + "\n");
-  write_file_atomically(out_dir / "summary.json", summary_json(report, scene).dump(2) + "\n");
+  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report) + "\n");
+  write_file_atomically(out_dir / "summary.json", summary_json(report, scene) + "\n");
 }
 
 }  // namespace scenes

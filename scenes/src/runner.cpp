@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "hydro/units.hpp"
 
 #include "engine/simulation.hpp"
+#include "scenes/binding.hpp"
 
 namespace scenes {
 
@@ -33,22 +36,36 @@ std::string number_text(double value) {
 
 RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   const ReferenceSetup setup = reference_setup(scene);
-  const hydro::ReferenceModel model(setup.model, setup.speed_m_s);
+  // The reference integrator's checks name its settings; the user wrote scene keys.
+  const auto model_of = [&] {
+    try {
+      return hydro::ReferenceModel(setup.model, setup.speed_m_s);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(scene_key_message(error.what()));
+    }
+  };
+  const hydro::ReferenceModel model = model_of();
   hydro::ReferenceRunSettings run = setup.run;
   const std::size_t output_every = run.record_every;
   // Every step is kept for the clearance minima; the time series is decimated afterwards.
   run.record_every = 1;
   if (options.progress) options.progress(0, run.max_time_s);
-  const hydro::ReferenceRunResult result = hydro::run_reference(model, run);
+  const hydro::ReferenceRunResult result = [&] {
+    try {
+      return hydro::run_reference(model, run);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(scene_key_message(error.what()));
+    }
+  }();
   if (options.progress) options.progress(result.stop_time_s, run.max_time_s);
 
   const auto& config = scene.config;
   const double L = config.ship.L_m, B = config.ship.B_m;
   const double half_width_m = config.canal.width_m / 2;
   RunReport report;
-  RunSummary& s = report.summary;
-  s.engine = "reference";
-  s.stop_reason = hydro::to_string(result.stop_reason);
+  RunOutcome& s = report.summary;
+  s.engine = EngineKind::kReference;
+  s.stop_reason = result.stop_reason;
   s.duration_s = result.stop_time_s;
   s.stop_station_m = config.initial.station_m + result.stop_x_m;
   s.stop_offset_m = result.stop_y_m;
@@ -60,9 +77,9 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   s.steering_percent = 100 * result.steering_fraction;
   s.limit_line_crossed = result.stop_reason == hydro::StopReason::kLimitLine;
   if (result.stop_reason == hydro::StopReason::kNonFinite) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     RunFailure failure;
-    failure.reason = "non_finite";
+    failure.reason = hydro::StopReason::kNonFinite;
     failure.quantity = "state";
     failure.time_s = result.stop_time_s;
     failure.value = std::numeric_limits<double>::quiet_NaN();
@@ -75,21 +92,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   s.grounding = s.min_ukc_m <= 0;
   s.min_bank_clearance_m = std::numeric_limits<double>::infinity();
 
-  if (options.record_timeseries) {
-    report.timeseries.columns = {"t_s",
-                                 "x_m",
-                                 "y_m",
-                                 "offset_B",
-                                 "heading_deg",
-                                 "u_m_s",
-                                 "v_m_s",
-                                 "r_deg_s",
-                                 "rudder_deg",
-                                 "wall_force_N",
-                                 "wall_moment_N_m",
-                                 "port_clearance_m",
-                                 "starboard_clearance_m"};
-  }
+  if (options.record_timeseries) report.timeseries.columns = reference_column_names();
   double collision_time_s = -1;
   const auto& trajectory = result.trajectory;
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
@@ -102,7 +105,7 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
     s.min_bank_clearance_m = std::min({s.min_bank_clearance_m, port_m, starboard_m});
     if (std::min(port_m, starboard_m) < 0 && collision_time_s < 0) {
       collision_time_s = p.t_s;
-      report.events.push_back({p.t_s, "collision", config.initial.station_m + p.x_m, p.y_m,
+      report.events.push_back({p.t_s, engine::EventKind::kCollision, config.initial.station_m + p.x_m, p.y_m,
                                std::string("box hull reaches the ") +
                                    (port_m < starboard_m ? "port" : "starboard") +
                                    " bank (geometric check; the reference engine has no contact physics)"});
@@ -110,20 +113,19 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
     s.max_abs_rudder_deg = std::max(s.max_abs_rudder_deg, std::abs(rad_to_deg(p.rudder_rad)));
     const bool last = i + 1 == trajectory.size();
     if (options.record_timeseries && output_every > 0 && (i % output_every == 0 || last)) {
-      report.timeseries.rows.push_back({p.t_s, p.x_m, p.y_m, p.y_m / B, rad_to_deg(p.heading_rad),
-                                        p.surge_m_s, p.sway_m_s, rad_to_deg(p.yaw_rate_rad_s),
-                                        rad_to_deg(p.rudder_rad), p.wall_force_N, p.wall_moment_N_m, port_m,
-                                        starboard_m});
+      report.timeseries.rows.push_back(reference_row({&p, B, port_m, starboard_m}));
     }
   }
   s.collision = collision_time_s >= 0;
   if (s.grounding) {
-    report.events.insert(report.events.begin(),
-                         {0.0, "grounding", config.initial.station_m, config.initial.offset_m,
-                          "draft >= depth (static; the reference engine has no contact physics)"});
+    report.events.insert(
+        report.events.begin(),
+        {0.0, engine::EventKind::kGrounding, config.initial.station_m, config.initial.offset_m,
+         "draft >= depth (static; the reference engine has no contact physics)"});
   }
   if (s.limit_line_crossed) {
-    report.events.push_back({result.stop_time_s, "limit_line", s.stop_station_m, s.stop_offset_m,
+    report.events.push_back({result.stop_time_s, engine::EventKind::kLimitLine, s.stop_station_m,
+                             s.stop_offset_m,
                              "|y| > b/2 - B = " + std::to_string(model.limit_line_m()) + " m"});
   }
   std::stable_sort(report.events.begin(), report.events.end(),
@@ -134,7 +136,14 @@ RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
 
 RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   engine::ScenarioConfig config = scene.config;
-  engine::Simulation simulation(config);
+  // The engine's own checks name its fields; the user wrote scene keys.
+  std::optional<engine::Simulation> built;
+  try {
+    built.emplace(config);
+  } catch (const engine::ConfigError& error) {
+    throw engine::ConfigError(scene_key_message(error.what()));
+  }
+  engine::Simulation& simulation = *built;
   const double limit_s = config.run.duration_s;
   std::size_t steps = 0;
   bool interrupted = false;
@@ -150,15 +159,15 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   const engine::RunSummary& r = result.summary;
 
   RunReport report;
-  RunSummary& s = report.summary;
-  s.engine = "bullet";
-  s.stop_reason = engine::to_string(r.stop_reason);
+  RunOutcome& s = report.summary;
+  s.engine = EngineKind::kBullet;
+  s.stop_reason = r.stop_reason;
   s.duration_s = r.stop_time_s;
   s.stop_station_m = r.stop_station_m;
   s.stop_offset_m = r.stop_offset_m;
   if (interrupted) {
-    s.status = "interrupted";
-    s.stop_reason = "interrupted";
+    s.status = RunStatus::kInterrupted;
+    s.stop_reason = engine::StopReason::kInterrupted;
     s.duration_s = simulation.time_s();
     s.stop_station_m = simulation.state().station_m;
     s.stop_offset_m = simulation.state().offset_m;
@@ -173,7 +182,6 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   s.min_bank_clearance_m = std::min(r.min_port_clearance_m, r.min_starboard_clearance_m);
   s.max_abs_roll_deg = 0;
   for (const auto& e : result.events) {
-    const char* kind = engine::to_string(e.kind);
     std::string detail = std::string(engine::to_string(e.surface));
     if (e.kind == engine::EventKind::kLimitLine) {
       detail = "|y| > b/2 - B = " + std::to_string(config.canal.width_m / 2 - config.ship.B_m) + " m";
@@ -186,7 +194,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
           e.max_penetration_m, e.impulse_N_s, e.end_time_s);
       detail = buffer;
     }
-    report.events.push_back({e.time_s, kind, e.station_m, e.offset_m, detail});
+    report.events.push_back({e.time_s, e.kind, e.station_m, e.offset_m, detail});
     if (e.kind == engine::EventKind::kCollision) s.collision = true;
     if (e.kind == engine::EventKind::kGrounding) s.grounding = true;
     if (e.kind == engine::EventKind::kLimitLine) s.limit_line_crossed = true;
@@ -195,7 +203,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
   if (r.fault) {
     const engine::Fault& f = *r.fault;
     RunFailure failure;
-    failure.reason = engine::to_string(r.stop_reason);
+    failure.reason = r.stop_reason;
     failure.quantity = f.quantity;
     failure.step = f.step;
     failure.time_s = f.time_s;
@@ -203,69 +211,17 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
     failure.bound = f.bound;
     failure.detail = f.detail;
     failure.last_good = f.last_good;
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.failure = failure;
-    report.events.push_back(
-        {f.time_s, failure.reason, f.last_good.station_m, f.last_good.offset_m, failure_text(failure)});
+    report.events.push_back({f.time_s, engine::fault_event_kind(failure.reason), f.last_good.station_m,
+                             f.last_good.offset_m, failure_text(failure)});
   }
-  if (options.record_timeseries) {
-    report.timeseries.columns = {"t_s",
-                                 "x_m",
-                                 "y_m",
-                                 "z_m",
-                                 "station_m",
-                                 "offset_m",
-                                 "offset_B",
-                                 "heading_deg",
-                                 "heading_rel_axis_deg",
-                                 "roll_deg",
-                                 "pitch_deg",
-                                 "u_m_s",
-                                 "v_m_s",
-                                 "w_m_s",
-                                 "p_deg_s",
-                                 "q_deg_s",
-                                 "r_deg_s",
-                                 "rudder_deg",
-                                 "rudder_command_deg",
-                                 "wall_force_N",
-                                 "wall_moment_N_m",
-                                 "rudder_force_N",
-                                 "squat_sinkage_m",
-                                 "ukc_m",
-                                 "port_clearance_m",
-                                 "starboard_clearance_m"};
-  }
+  if (options.record_timeseries) report.timeseries.columns = bullet_column_names();
   for (const auto& p : result.samples) {
     s.max_abs_rudder_deg = std::max(s.max_abs_rudder_deg, std::abs(rad_to_deg(p.rudder_rad)));
     s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad_to_deg(p.roll_rad)));
     if (!options.record_timeseries) continue;
-    report.timeseries.rows.push_back({p.time_s,
-                                      p.x_m,
-                                      p.y_m,
-                                      p.z_m,
-                                      p.station_m,
-                                      p.offset_m,
-                                      p.offset_over_B,
-                                      rad_to_deg(p.heading_rad),
-                                      rad_to_deg(p.heading_rel_axis_rad),
-                                      rad_to_deg(p.roll_rad),
-                                      rad_to_deg(p.pitch_rad),
-                                      p.u_m_s,
-                                      p.v_m_s,
-                                      p.w_m_s,
-                                      rad_to_deg(p.p_rad_s),
-                                      rad_to_deg(p.q_rad_s),
-                                      rad_to_deg(p.r_rad_s),
-                                      rad_to_deg(p.rudder_rad),
-                                      rad_to_deg(p.rudder_command_rad),
-                                      p.wall.fy_N,
-                                      p.wall.mz_N_m,
-                                      p.rudder.fy_N,
-                                      p.squat_sinkage_m,
-                                      p.ukc_m,
-                                      p.port_clearance_m,
-                                      p.starboard_clearance_m});
+    report.timeseries.rows.push_back(bullet_row(p));
   }
   if (result.samples.empty()) s.max_abs_roll_deg = std::numeric_limits<double>::quiet_NaN();
   wall_flag_warnings(r.wall_flags, report.warnings);
@@ -317,7 +273,7 @@ nlohmann::ordered_json failure_json(const RunFailure& f) {
   last["r_deg_s"] = rad_to_deg(g.r_rad_s);
   last["rudder_deg"] = rad_to_deg(g.rudder_rad);
   nlohmann::ordered_json j;
-  j["reason"] = f.reason;
+  j["reason"] = to_string(f.reason);
   j["quantity"] = f.quantity;
   j["step"] = f.step;
   j["time_s"] = f.time_s;
@@ -329,6 +285,18 @@ nlohmann::ordered_json failure_json(const RunFailure& f) {
 }
 
 }  // namespace
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
 
 std::string failure_text(const RunFailure& f) {
   const engine::ShipState& g = f.last_good;
@@ -352,6 +320,42 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   return report;
 }
 
+const std::vector<SummaryField>& summary_fields() {
+  static const std::vector<SummaryField> fields = {
+      {"scene", "-", "the scene's name"},
+      {"scene_file", "-", "the scene file as named in messages"},
+      {"engine", "-", "the integrator that ran it: `bullet` or `reference` (run.engine)"},
+      {"status", "-",
+       "`ok` (a stop condition ended the run), `failed` (a numerical guard tripped) or `interrupted`"},
+      {"failure", "-",
+       "only when failed: reason, quantity, step, time_s, value, bound, detail and last_good_state "
+       "(t_s, x_m, y_m, z_m, station_m, offset_m, heading_deg, heading_rel_axis_deg, roll_deg, pitch_deg, "
+       "u_m_s, v_m_s, w_m_s, p_deg_s, q_deg_s, r_deg_s, rudder_deg); a non-finite value is the string "
+       "`nan`, `inf` or `-inf`"},
+      {"stop_reason", "-", "why the run ended (the stop reasons below)"},
+      {"duration_s", "s", "simulated time at the stop"},
+      {"stop_station_m", "m", "station of G at the stop"},
+      {"stop_offset_m", "m", "offset of G from the axis at the stop, starboard +"},
+      {"stop_heading_deg", "deg", "heading relative to the canal axis at the stop"},
+      {"max_sway_m", "m", "Matsumura's maximum sway: max abs(y - y0) from the initial track"},
+      {"x0_m", "m", "distance from the start where the maximum sway occurs"},
+      {"x0_over_L", "L", "x0 in ship lengths"},
+      {"sway_band_m", "m", "max y - min y over the run"},
+      {"steering_percent", "%", "share of the time up to x0 with the rudder applied"},
+      {"max_abs_rudder_deg", "deg", "largest rudder angle"},
+      {"max_abs_roll_deg", "deg", "largest roll angle; null for the reference engine (no roll)"},
+      {"min_ukc_m", "m",
+       "smallest under-keel clearance (reference: static, depth - draft); null when not computed"},
+      {"min_bank_clearance_m", "m", "smallest hull-to-bank clearance; null when not finite"},
+      {"limit_line_crossed", "-", "true when abs(y) > b/2 - B was reached"},
+      {"collision", "-", "true when the hull touched a bank"},
+      {"grounding", "-", "true when the hull touched the bed"},
+      {"event_count", "-", "the number of events in events.json"},
+      {"warnings", "-", "model-range notes (e.g. the wall table extrapolated) and mesh import findings"},
+  };
+  return fields;
+}
+
 const std::vector<std::string>& summary_columns() {
   static const std::vector<std::string> columns = {
       "engine",        "stop_reason",          "duration_s",       "stop_station_m",
@@ -362,35 +366,24 @@ const std::vector<std::string>& summary_columns() {
   return columns;
 }
 
-std::vector<std::string> summary_values(const RunSummary& s) {
-  return {s.engine,
-          s.stop_reason,
-          fixed(s.duration_s, 3),
-          fixed(s.stop_station_m, 3),
-          fixed(s.stop_offset_m, 4),
-          fixed(s.stop_heading_deg, 4),
-          fixed(s.max_sway_m, 4),
-          fixed(s.max_sway_station_m, 3),
-          fixed(s.max_sway_x_over_L, 4),
-          fixed(s.sway_band_m, 4),
-          fixed(s.steering_percent, 2),
-          fixed(s.max_abs_rudder_deg, 3),
-          fixed(s.min_ukc_m, 4),
-          fixed(s.min_bank_clearance_m, 4),
-          s.limit_line_crossed ? "1" : "0",
-          s.collision ? "1" : "0",
-          s.grounding ? "1" : "0"};
+std::vector<std::string> summary_values(const RunOutcome& s) {
+  return {to_string(s.engine),        to_string(s.stop_reason),         fixed(s.duration_s, 3),
+          fixed(s.stop_station_m, 3), fixed(s.stop_offset_m, 4),        fixed(s.stop_heading_deg, 4),
+          fixed(s.max_sway_m, 4),     fixed(s.max_sway_station_m, 3),   fixed(s.max_sway_x_over_L, 4),
+          fixed(s.sway_band_m, 4),    fixed(s.steering_percent, 2),     fixed(s.max_abs_rudder_deg, 3),
+          fixed(s.min_ukc_m, 4),      fixed(s.min_bank_clearance_m, 4), s.limit_line_crossed ? "1" : "0",
+          s.collision ? "1" : "0",    s.grounding ? "1" : "0"};
 }
 
-nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene) {
-  const RunSummary& s = report.summary;
+std::string summary_json(const RunReport& report, const Scene& scene) {
+  const RunOutcome& s = report.summary;
   nlohmann::ordered_json j;
   j["scene"] = scene.document.text("name");
   j["scene_file"] = scene.document.source_name;
-  j["engine"] = s.engine;
-  j["status"] = s.status;
+  j["engine"] = to_string(s.engine);
+  j["status"] = to_string(s.status);
   if (s.failure) j["failure"] = failure_json(*s.failure);
-  j["stop_reason"] = s.stop_reason;
+  j["stop_reason"] = to_string(s.stop_reason);
   j["duration_s"] = s.duration_s;
   j["stop_station_m"] = s.stop_station_m;
   j["stop_offset_m"] = s.stop_offset_m;
@@ -409,24 +402,25 @@ nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene)
   j["grounding"] = s.grounding;
   j["event_count"] = report.events.size();
   j["warnings"] = report.warnings;
-  return j;
+  return j.dump(2);
 }
 
-nlohmann::ordered_json events_json(const RunReport& report) {
+std::string events_json(const RunReport& report) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const auto& e : report.events) {
     events.push_back({{"time_s", e.time_s},
-                      {"kind", e.kind},
+                      {"kind", to_string(e.kind)},
                       {"station_m", e.station_m},
                       {"offset_m", e.offset_m},
                       {"detail", e.detail}});
     // The failure's event carries the failure block.
     const auto& failure = report.summary.failure;
-    if (failure && e.kind == failure->reason && e.time_s == failure->time_s) {
+    if (failure && is_fault(e.kind) && e.kind == engine::fault_event_kind(failure->reason) &&
+        e.time_s == failure->time_s) {
       events.back()["failure"] = failure_json(*failure);
     }
   }
-  return events;
+  return events.dump(2);
 }
 
 }  // namespace scenes

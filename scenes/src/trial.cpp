@@ -6,6 +6,7 @@
 
 #include "engine/ship_model.hpp"
 #include "hydro/units.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
 namespace {
@@ -82,12 +83,11 @@ void reserve(TrialTrack& track, std::vector<double>& heading_deg, std::size_t sa
 }  // namespace
 
 TrialTrack trial_track(const RunReport& report) {
-  const auto& columns = report.timeseries.columns;
-  const auto index = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-  };
-  const std::size_t it = index("t_s"), ix = index("x_m"), iy = index("y_m"), ih = index("heading_deg"),
-                    ir = index("rudder_deg");
+  // Checked look-ups: a run without one of these columns is an error naming it.
+  const TimeSeries& series = report.timeseries;
+  const std::size_t it = series.column(Quantity::kTime), ix = series.column(Quantity::kX),
+                    iy = series.column(Quantity::kY), ih = series.column(Quantity::kHeading),
+                    ir = series.column(Quantity::kRudder);
   TrialTrack track;
   track.stop_reason = report.summary.stop_reason;
   std::vector<double> heading_deg;
@@ -161,7 +161,7 @@ StoppingMeasures measure_stopping(const TrialTrack& track) {
   for (std::size_t k = 1; k < track.t_s.size(); ++k) {
     m.track_reach_m += std::hypot(track.x_m[k] - track.x_m[k - 1], track.y_m[k] - track.y_m[k - 1]);
   }
-  m.stopped = track.stop_reason == "dead_in_water";
+  m.stopped = track.stop_reason == engine::StopReason::kDeadInWater;
   if (!track.t_s.empty()) {
     m.time_to_stop_s = track.t_s.back();
     m.head_reach_m = track.x_m.back() - track.x_m.front();
@@ -342,7 +342,7 @@ StoppingTrial run_stopping_trial(const std::filesystem::path& file, const Scene&
   overrides.push_back({"control.full_astern_at_s", "0", "trial"});
   overrides.push_back({"run.stop.when_dead_in_water", "true", "trial"});
   const TrialTrack track = run_track(file, overrides);
-  trial.stop_reason = track.stop_reason;
+  trial.stop_reason = track.stop_reason.value_or(engine::StopReason::kDuration);
   trial.measures = measure_stopping(track);
   return trial;
 }

@@ -133,7 +133,7 @@ TEST(TrialStopping, ReachesOfABentTrack) {
   track.x_m = {100, 103, 103};
   track.y_m = {5, 5, 9};
   track.heading_deg = {0, 10, 25};
-  track.stop_reason = "dead_in_water";
+  track.stop_reason = engine::StopReason::kDeadInWater;
   const scenes::StoppingMeasures m = scenes::measure_stopping(track);
   EXPECT_TRUE(m.stopped);
   EXPECT_DOUBLE_EQ(m.track_reach_m, 7);
@@ -141,7 +141,7 @@ TEST(TrialStopping, ReachesOfABentTrack) {
   EXPECT_DOUBLE_EQ(m.lateral_deviation_m, 4);
   EXPECT_DOUBLE_EQ(m.final_heading_change_deg, 25);
   EXPECT_DOUBLE_EQ(m.time_to_stop_s, 20);
-  track.stop_reason = "duration";
+  track.stop_reason = engine::StopReason::kDuration;
   EXPECT_FALSE(scenes::measure_stopping(track).stopped);
   // A stop that never came fails the track-reach criterion whatever the reach.
   scenes::StoppingTrial trial;

@@ -2,32 +2,37 @@
 // Running a scene: one function for both integrators (the Bullet engine and the reference integrator), with
 // one report shape (time series, events, summary) that shipsim run / check / sweep write out.
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/recorder.hpp"
 #include "scenes/scene.hpp"
+#include "scenes/timeseries.hpp"
 
 namespace scenes {
 
-// Samples at the recorder's spacing; every column name carries its unit ("t_s", "heading_deg").
-struct TimeSeries {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
+// The shared vocabularies (hydro/stop_reason.hpp, engine/recorder.hpp) the run report uses.
+using engine::EventKind;
+using engine::StopReason;
+
+// How a run ended (summary.json's "status": the text of to_string).
+enum class RunStatus {
+  kOk,           // "ok": a stop condition ended the run
+  kFailed,       // "failed": a numerical fault (RunOutcome::failure says which)
+  kInterrupted,  // "interrupted": RunOptions::cancel was set; the run stopped after the step in progress
 };
+const char* to_string(RunStatus status);
 
 // Something that happened during a run.
 struct RunEvent {
   double time_s = 0;
-  std::string kind;  // "limit_line", "collision", "grounding", "yaw_rate_limit", "canal_end", a fault:
-                     // "non_finite", "divergence", "penetration"
+  engine::EventKind kind = engine::EventKind::kCollision;  // a contact, the limit line, or a fault
   double station_m = 0;
   double offset_m = 0;
   std::string detail;
@@ -35,7 +40,7 @@ struct RunEvent {
 
 // Why a run failed: a numerical guard's trip (engine::Fault, run.guards).
 struct RunFailure {
-  std::string reason;    // the stop reason: "non_finite", "divergence" or "penetration"
+  engine::StopReason reason = engine::StopReason::kNonFinite;  // a fault: is_fault(reason)
   std::string quantity;  // with its unit (SI): "speed_m_s", "r_rad_s", "force_y_N", "penetration_m", ...
   std::size_t step = 0;  // the engine step (1-based) during which it tripped
   double time_s = 0;     // simulated time of the trip (s)
@@ -45,15 +50,15 @@ struct RunFailure {
   engine::ShipState last_good;  // at the end of the step before (SI)
 };
 
-// Per-run numbers (the sweep's columns). NaN = not computed by the engine used.
-struct RunSummary {
-  std::string engine;  // "bullet" or "reference"
-  // "ok" (the run ended by a stop condition), "failed" (a numerical fault: `failure` says which) or
-  // "interrupted" (RunOptions::cancel was set: the run stopped after the step in progress).
-  std::string status = "ok";
-  std::optional<RunFailure> failure;
-  std::string stop_reason;  // why the run ended ("interrupted" when cancelled)
-  double duration_s = 0;    // simulated time at the stop (s)
+// How a run ended and its per-run numbers, the same for both engines: what summary.json and a sweep's
+// results.csv hold (built from engine::RunSummary, the Bullet engine's own measurements, or from the
+// reference integrator's result). NaN = not computed by the engine used.
+struct RunOutcome {
+  EngineKind engine = EngineKind::kBullet;
+  RunStatus status = RunStatus::kOk;
+  std::optional<RunFailure> failure;                               // set when status is kFailed
+  engine::StopReason stop_reason = engine::StopReason::kDuration;  // kInterrupted when cancelled
+  double duration_s = 0;                                           // simulated time at the stop (s)
   double stop_station_m = 0;
   double stop_offset_m = 0;
   double stop_heading_deg = 0;
@@ -75,7 +80,7 @@ struct RunSummary {
 struct RunReport {
   TimeSeries timeseries;
   std::vector<RunEvent> events;
-  RunSummary summary;
+  RunOutcome summary;                 // summary.json
   std::vector<std::string> warnings;  // model-range notes (e.g. wall table extrapolated)
 };
 
@@ -98,17 +103,27 @@ RunReport run_scene(const Scene& scene, const RunOptions& options = {});
 // state at t = 0.550 s: x ... m, ..." (the fault event's detail, the sweep's message).
 std::string failure_text(const RunFailure& failure);
 
-// The summary as JSON (units in the names), with the scene's name and engine, "status" ("ok", "failed",
-// "interrupted") and, when failed, "failure": {reason, quantity, step, time_s, value, bound, detail,
-// last_good_state: {t_s, x_m, ..., heading_deg, u_m_s, ..., r_deg_s, rudder_deg}}; a non-finite value is
-// written as the string "nan", "inf" or "-inf" (JSON has no NaN).
-nlohmann::ordered_json summary_json(const RunReport& report, const Scene& scene);
-// The events as a JSON array; a failed run's fault event also carries "failure" (as in summary_json).
-nlohmann::ordered_json events_json(const RunReport& report);
+// The summary as JSON text, indented by 2, no final newline (units in the names): the scene's name and
+// engine, "status" ("ok", "failed", "interrupted") and, when failed, "failure": {reason, quantity, step,
+// time_s, value, bound, detail, last_good_state: {t_s, x_m, ..., heading_deg, u_m_s, ..., r_deg_s,
+// rudder_deg}}; a non-finite value is written as the string "nan", "inf" or "-inf" (JSON has no NaN). The
+// fields are listed, in order, by summary_fields() (docs/timeseries.md).
+std::string summary_json(const RunReport& report, const Scene& scene);
+// The events as a JSON array (text, as summary_json); a failed run's fault event also carries "failure".
+std::string events_json(const RunReport& report);
+
+// One field of summary.json, for docs/timeseries.md (a test checks summary_json writes exactly these, in
+// this order; "failure" only when failed).
+struct SummaryField {
+  std::string_view name;  // the JSON key, unit in the name
+  std::string_view unit;
+  std::string_view description;
+};
+const std::vector<SummaryField>& summary_fields();
 
 // The summary's columns in results.csv order, and one case's values formatted for it (fixed precision, so
 // results are byte-identical however the sweep was split).
 const std::vector<std::string>& summary_columns();
-std::vector<std::string> summary_values(const RunSummary& summary);
+std::vector<std::string> summary_values(const RunOutcome& summary);
 
 }  // namespace scenes

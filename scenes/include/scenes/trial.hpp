@@ -36,7 +36,8 @@ std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, doubl
 // full turn reads 360, rudder angle (deg).
 struct TrialTrack {
   std::vector<double> t_s, x_m, y_m, heading_deg, rudder_deg;
-  std::string stop_reason;  // why the run ended (RunSummary::stop_reason; empty from engine samples)
+  // Why the run ended (RunOutcome::stop_reason); nullopt for a track of engine samples.
+  std::optional<engine::StopReason> stop_reason;
 };
 
 // Headings (deg) made continuous: each step between samples is taken in [-180, 180]; the first stays.
@@ -144,11 +145,11 @@ struct ZigzagTrial {
 // propulsion surge model (hydro/surge.hpp), until dead in the water.
 struct StoppingTrial {
   StoppingMeasures measures;
-  std::string stop_reason;
-  engine::PropulsionConfig propulsion;  // the scene's surge model parameters
-  hydro::SurgeParameters surge;         // the engine's, for this ship at this speed
-  hydro::CrashStop reference_1dof;      // the RK4 1-DOF reference of the same surge equation
-  hydro::CrashStop instant_reversal;    // the closed form for instantaneous reversal
+  engine::StopReason stop_reason = engine::StopReason::kDuration;  // why the run ended
+  engine::PropulsionConfig propulsion;                             // the scene's surge model parameters
+  hydro::SurgeParameters surge;       // the engine's, for this ship at this speed
+  hydro::CrashStop reference_1dof;    // the RK4 1-DOF reference of the same surge equation
+  hydro::CrashStop instant_reversal;  // the closed form for instantaneous reversal
 };
 
 enum class TrialKind { kTurning, kZigzag, kStopping };
