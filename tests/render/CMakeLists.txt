@@ -6,7 +6,7 @@ add_executable(test_render
   test_cli_plot.cpp
   test_water.cpp
 )
-target_link_libraries(test_render PRIVATE render GTest::gtest_main)
+target_link_libraries(test_render PRIVATE render test_support GTest::gtest_main)
 # test_water.cpp tests the renderer's internal water geometry (render/src/water.hpp).
 target_include_directories(test_render PRIVATE ${CMAKE_SOURCE_DIR}/render/src)
 target_compile_definitions(test_render PRIVATE SHIPSIM_RENDER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

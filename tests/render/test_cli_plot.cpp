@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "../shipsim/cli.hpp"
 #include "render/image.hpp"
+#include "test_support/cli.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@ add_executable(test_scenes
   test_mesh_hull.cpp
   test_outcome.cpp
 )
-target_link_libraries(test_scenes PRIVATE scenes nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_scenes PRIVATE scenes test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_scenes PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
                                                SHIPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_scenes shipsim)

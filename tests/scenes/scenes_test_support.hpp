@@ -1,13 +1,12 @@
 #pragma once
 // Helpers of the scenes tests: paths, running the shipsim executable, scratch folders.
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "test_support/cli.hpp"
 
 namespace scenes_test {
 
@@ -35,24 +34,11 @@ inline void write_file(const std::filesystem::path& path, const std::string& tex
   out << text;
 }
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout
-};
+using CommandResult = shipsim_test::CliRun;
 
 // Runs "shipsim ARGS" (stderr discarded unless keep_stderr) and returns its exit code and stdout.
 inline CommandResult shipsim(const std::string& arguments, bool keep_stderr = false) {
-  const std::string command =
-      std::string("\"") + SHIPSIM_EXE + "\" " + arguments + (keep_stderr ? " 2>&1" : " 2>/dev/null");
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return shipsim_test::run_shipsim(arguments, keep_stderr);
 }
 
 }  // namespace scenes_test

@@ -6,7 +6,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
-#include "cli.hpp"
+#include "test_support/cli.hpp"
 
 #include <cmath>
 #include <cstdio>

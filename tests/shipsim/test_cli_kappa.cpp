@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include "cli.hpp"
+#include "test_support/cli.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -27,7 +27,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli.hpp"
+#include "test_support/cli.hpp"
 
 namespace {
 

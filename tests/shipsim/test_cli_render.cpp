@@ -4,7 +4,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
-#include "cli.hpp"
+#include "test_support/cli.hpp"
 
 #include <cstdio>
 #include <filesystem>

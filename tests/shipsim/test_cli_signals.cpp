@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli.hpp"
+#include "test_support/cli.hpp"
 
 namespace {
 

@@ -2,35 +2,21 @@
 // code.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "test_support/cli.hpp"
 
 namespace {
 
 const std::string kExe = SHIPSIM_EXE;
 const std::string kData = SHIPSIM_HYDRO_DATA_DIR;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using Result = shipsim_test::CliRun;
 
-// Runs a shell command line and returns its exit code and stdout.
-Result run(const std::string& command_line) {
-  Result result;
-  FILE* pipe = popen(command_line.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+// Runs a shell command line as written (its own redirections) and returns its exit code and stdout.
+Result run(const std::string& command_line) { return shipsim_test::run_command_line(command_line); }
 
 const std::string kMatsumura = "'" + kData + "/matsumura_derivatives.csv'";
 

@@ -1,5 +1,6 @@
 #pragma once
-// Running the built shipsim (SHIPSIM_EXE) from a test, as a user runs it: its exit code and what it printed.
+// The tests' one way of running a command as a user runs it (the built shipsim, SHIPSIM_EXE, or any shell
+// command line): its exit code and what it printed. Every test folder links test_support (tests/support).
 
 #include <sys/wait.h>
 
@@ -13,12 +14,10 @@ struct CliRun {
   std::string output;  // stdout, and stderr when merged
 };
 
-// Runs a shell command line; stderr joins stdout only when merge_stderr (so JSON on stdout stays parseable).
-inline CliRun run_command(const std::string& command_line, bool merge_stderr) {
-  std::string line = command_line;
-  line.append(merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a shell command line exactly as written (its own redirections) and collects its stdout.
+inline CliRun run_command_line(const std::string& command_line) {
   CliRun run;
-  FILE* pipe = popen(line.c_str(), "r");
+  FILE* pipe = popen(command_line.c_str(), "r");
   if (pipe == nullptr) return run;
   char buffer[4096];
   std::size_t count = 0;
@@ -28,11 +27,18 @@ inline CliRun run_command(const std::string& command_line, bool merge_stderr) {
   return run;
 }
 
+// Runs a shell command line; stderr joins stdout only when merge_stderr (so JSON on stdout stays parseable).
+inline CliRun run_command(const std::string& command_line, bool merge_stderr) {
+  return run_command_line(command_line + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
+#ifdef SHIPSIM_EXE
 // Runs "shipsim ARGUMENTS".
 inline CliRun run_shipsim(const std::string& arguments, bool merge_stderr = false) {
   std::string line = "'";
   line.append(SHIPSIM_EXE).append("' ").append(arguments);
   return run_command(line, merge_stderr);
 }
+#endif
 
 }  // namespace shipsim_test
