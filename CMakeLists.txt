@@ -47,7 +47,8 @@ endif()
 # libFuzzer targets (clang only) in tests/fuzz; scripts/fuzz runs them.
 option(SHIPSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-# Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim; render <- shipsim.
+# Dependency direction (see README): common <- hydro <- assets <- engine <- scenes <- shipsim; common <- render <- shipsim.
+add_subdirectory(common)
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)

@@ -8,5 +8,5 @@ add_library(assets
   src/hull_asset.cpp
 )
 target_include_directories(assets PUBLIC include)
-target_link_libraries(assets PUBLIC hydro Eigen3::Eigen PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)
+target_link_libraries(assets PUBLIC common hydro Eigen3::Eigen PRIVATE PkgConfig::ASSIMP nlohmann_json::nlohmann_json)
 shipsim_warnings(assets)

@@ -11,6 +11,6 @@ add_library(engine STATIC
   src/hull_shape.cpp
 )
 target_include_directories(engine PUBLIC include)
-target_link_libraries(engine PUBLIC hydro assets Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+target_link_libraries(engine PUBLIC common hydro assets Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 target_link_libraries(engine PRIVATE HACD-float64)  # Bullet's HACD (libbullet-extras), hull_shape.cpp
 shipsim_warnings(engine)

@@ -12,5 +12,5 @@ add_library(hydro
   src/wall_effect.cpp
 )
 target_include_directories(hydro PUBLIC include)
-target_link_libraries(hydro PUBLIC Eigen3::Eigen)
+target_link_libraries(hydro PUBLIC common Eigen3::Eigen)
 shipsim_warnings(hydro)

@@ -16,5 +16,5 @@ add_library(render STATIC
   src/water.cpp
 )
 target_include_directories(render PUBLIC include PRIVATE src)
-target_link_libraries(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG Threads::Threads)
+target_link_libraries(render PUBLIC common Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG Threads::Threads)
 shipsim_warnings(render)

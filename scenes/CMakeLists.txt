@@ -13,5 +13,5 @@ add_library(scenes STATIC
   src/trial.cpp
 )
 target_include_directories(scenes PUBLIC include)
-target_link_libraries(scenes PUBLIC engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(scenes PUBLIC common engine hydro yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 shipsim_warnings(scenes)

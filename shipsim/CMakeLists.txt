@@ -18,7 +18,7 @@ add_executable(shipsim
   run_render.cpp
   cmd_plot.cpp
 )
-target_link_libraries(shipsim PRIVATE hydro nlohmann_json::nlohmann_json)
+target_link_libraries(shipsim PRIVATE common hydro nlohmann_json::nlohmann_json)
 target_link_libraries(shipsim PRIVATE assets)
 target_link_libraries(shipsim PRIVATE scenes)
 target_link_libraries(shipsim PRIVATE render)

@@ -1,6 +1,7 @@
 # Tests mirror the source folders; each subfolder builds one GoogleTest executable registered with CTest.
 # Test data files live beside the tests; SHIPSIM_TEST_DATA_DIR points at this folder.
 add_subdirectory(support)
+add_subdirectory(common)
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)

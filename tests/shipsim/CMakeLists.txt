@@ -7,7 +7,7 @@ add_executable(test_shipsim
   test_cli_signals.cpp
   test_cli_kill.cpp
 )
-target_link_libraries(test_shipsim PRIVATE test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_shipsim PRIVATE common test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_shipsim PRIVATE SHIPSIM_EXE="$<TARGET_FILE:shipsim>"
                                                 SHIPSIM_HYDRO_DATA_DIR="${CMAKE_SOURCE_DIR}/hydro/data")
 add_dependencies(test_shipsim shipsim)

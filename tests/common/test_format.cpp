@@ -1,0 +1,104 @@
+// common/format.hpp and common/parse.hpp: numbers as printf writes them, and "WIDTHxHEIGHT".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "common/format.hpp"
+#include "common/parse.hpp"
+
+namespace {
+
+std::string printf_text(const char* format, int digits, double value) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, format, digits, value);
+  return buffer;
+}
+
+const double kValues[] = {0.0,
+                          -0.0,
+                          0.1 + 0.2,
+                          1.0 / 3.0,
+                          -2.5,
+                          123456789.125,
+                          1e-7,
+                          6.02214076e23,
+                          1e300,
+                          -1e-300,
+                          9.81,
+                          0.5,
+                          1.25,
+                          2.675,
+                          -0.0004,
+                          std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::quiet_NaN()};
+
+TEST(CommonFormat, GIsPrintfG) {
+  for (const int digits : {1, 4, 6, 10, 12, 17}) {
+    for (const double v : kValues) {
+      EXPECT_EQ(common::format_g(v, digits), printf_text("%.*g", digits, v)) << v << " " << digits;
+      std::string appended = "x,";
+      common::append_g(appended, v, digits);
+      EXPECT_EQ(appended, "x," + printf_text("%.*g", digits, v));
+    }
+  }
+  EXPECT_EQ(common::format_g(0.1 + 0.2, 10), "0.3");
+  EXPECT_EQ(common::format_g(1234567.0, 4), "1.235e+06");
+}
+
+TEST(CommonFormat, GIsTheStreamDefaultWithPrecision) {
+  // The copies it replaced were written both ways; they agree.
+  for (const int digits : {4, 6, 10, 12}) {
+    for (const double v : kValues) {
+      std::ostringstream out;
+      out.precision(digits);
+      out << v;
+      EXPECT_EQ(common::format_g(v, digits), out.str()) << v << " " << digits;
+    }
+  }
+}
+
+TEST(CommonFormat, FixedIsPrintfF) {
+  for (const int decimals : {0, 1, 2, 3, 6}) {
+    for (const double v : kValues) {
+      EXPECT_EQ(common::format_fixed(v, decimals), printf_text("%.*f", decimals, v)) << v << " " << decimals;
+      std::ostringstream out;
+      out << std::fixed;
+      out.precision(decimals);
+      out << v;
+      EXPECT_EQ(common::format_fixed(v, decimals), out.str()) << v << " " << decimals;
+    }
+  }
+  EXPECT_EQ(common::format_fixed(2.345, 1), "2.3");
+}
+
+TEST(CommonFormat, LongTextIsNotCut) {
+  // 1e300 with 3 decimals is 305 characters: longer than the working buffer, written whole.
+  const std::string text = common::format_fixed(1e300, 3);
+  EXPECT_EQ(text.size(), 305u);
+  EXPECT_EQ(text, printf_text("%.*f", 3, 1e300));
+}
+
+TEST(CommonParse, Size) {
+  const common::SizeLimits limits{16, 16, 8192, 8192};
+  EXPECT_EQ(common::parse_size("1280x720", limits), std::make_pair(1280, 720));
+  EXPECT_EQ(common::parse_size("16x8192", limits), std::make_pair(16, 8192));
+  for (const char* bad : {"1280*720", "8x8", "1280x", "x720", "", "x", "+1280x720", "1280x720 ", " 1280x720",
+                          "1280x-720", "12a0x720", "8193x100", "99999999999x1", "1280x720x3"}) {
+    EXPECT_THROW(common::parse_size(bad, limits), std::invalid_argument) << bad;
+  }
+  try {
+    common::parse_size("100x100", common::SizeLimits{200, 120, 10000, 10000});
+    FAIL() << "accepted under the minimum";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(),
+                 "size '100x100': expected WIDTHxHEIGHT in pixels, e.g. 1280x720 (200x120..10000x10000)");
+  }
+}
+
+}  // namespace
