@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "common/math.hpp"
 #include "engine/simulation.hpp"
 #include "hydro/reference_integrator.hpp"
 #include "hydro/units.hpp"
@@ -76,7 +77,7 @@ double tactical_diameter_m(const std::vector<engine::Sample>& samples) {
   double unwrapped = 0;
   for (std::size_t k = 1; k < samples.size(); ++k) {
     double step = samples[k].heading_rad - samples[k - 1].heading_rad;
-    step = std::remainder(step, 2 * hydro::kPi);
+    step = common::wrap_angle_rad(step);
     const double before = std::abs(unwrapped);
     unwrapped += step;
     const double after = std::abs(unwrapped);

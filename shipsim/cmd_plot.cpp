@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "common/math.hpp"
 #include "engine/canal.hpp"
 #include "hydro/csv.hpp"
 #include "render/image.hpp"
@@ -15,7 +16,7 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 // One run folder: its scene and its time series in SI.
 struct LoadedRun {

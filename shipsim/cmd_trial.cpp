@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "common/math.hpp"
 #include "engine/ship_model.hpp"
 #include "hydro/surge.hpp"
 #include "hydro/units.hpp"
@@ -55,10 +56,7 @@ Track run_track(const std::filesystem::path& file, std::vector<scenes::Override>
     // Heading unwrapped, so a 360 deg turn reads 360.
     double h = row[ih];
     if (k > 0) {
-      double step = h - previous_deg;
-      while (step > 180) step -= 360;
-      while (step < -180) step += 360;
-      unwrap_deg += step;
+      unwrap_deg += common::wrap_angle_deg(h - previous_deg);
     } else {
       unwrap_deg = h;
     }

@@ -7,11 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/math.hpp"
+
 namespace assets {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 std::string fmt(double value) {
   std::ostringstream out;

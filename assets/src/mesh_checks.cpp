@@ -13,11 +13,13 @@
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
+
 namespace assets {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 std::string format_m(double value_m) {
   std::ostringstream out;

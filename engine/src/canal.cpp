@@ -4,15 +4,16 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/math.hpp"
 
 namespace engine {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using common::kPi;
 // Distance (m) within which a foot point counts as on a segment rather than past its end (rounding at
 // joints).
 constexpr double kJoinTolerance_m = 1e-9;

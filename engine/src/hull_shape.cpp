@@ -19,12 +19,13 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include "assets/mesh_checks.hpp"
+#include "common/math.hpp"
 
 namespace engine {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 // The closed, outward-wound hull mesh of a point set (btConvexHullComputer); empty when degenerate.
 assets::TriangleMesh hull_mesh(const std::vector<Eigen::Vector3d>& points) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/math.hpp"
 #include "engine/canal_bodies.hpp"
 #include "engine/controllers.hpp"
 #include "engine/hull_shape.hpp"
@@ -106,8 +107,6 @@ const ScenarioConfig& validated(const ScenarioConfig& config) {
   }
   return config;
 }
-
-double wrap(double angle_rad) { return std::remainder(angle_rad, 2 * hydro::kPi); }
 
 // The body's kinematics in the manoeuvring axes (heading-rotated horizontal frame).
 struct Kinematics {
@@ -467,7 +466,8 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, b
   out.offset_centre_m = out.location.offset_m;
   out.depth_m = canal_depth_m;
   const CanalLocation& location = out.location;
-  if (all_outputs) out.heading_rel_axis_rad = wrap(k.heading_rad - location.axis_heading_rad);
+  if (all_outputs)
+    out.heading_rel_axis_rad = common::wrap_angle_rad(k.heading_rad - location.axis_heading_rad);
 
   // With the propulsion surge model the sway-yaw forces follow the current speed (ShipModel::surge()):
   // linear damping with u / U, rudder and wall with (u / U)^2.

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/math.hpp"
 #include "text.hpp"
 
 namespace render {
@@ -18,7 +19,7 @@ namespace {
 using detail::Anchor;
 using Eigen::Vector2d;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 // ---- The display list -----------------------------------

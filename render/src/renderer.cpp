@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
 #include "gl.hpp"
 #include "text.hpp"
 #include "water.hpp"
@@ -30,7 +31,7 @@ using Eigen::Matrix4d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 constexpr double kKnot_m_s = 1852.0 / 3600.0;
 constexpr double kLineLift_m = 0.05;  // lines on the water are drawn this far above z = 0 (earth z = -0.05)
 
@@ -315,12 +316,6 @@ std::string format(const char* fmt, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, fmt, value);
   return buffer;
-}
-
-double wrap_pi(double angle_rad) {
-  double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
 }
 
 // The water seen in front of a mesh's points below the still-water plane (kMeshVertex's u_water_mode):
@@ -1342,7 +1337,7 @@ void Renderer::Impl::draw_hud(Image& image, const FrameState& frame) {
   std::vector<std::string> rows;
   rows.push_back("t " + format("%.1f s", frame.time_s));
   rows.push_back("speed " + format("%.2f kn", frame.speed_m_s / kKnot_m_s));
-  rows.push_back("heading " + format("%+.1f\u00b0", wrap_pi(frame.heading_rad) * 180.0 / kPi));
+  rows.push_back("heading " + format("%+.1f\u00b0", common::wrap_angle_rad(frame.heading_rad) * 180.0 / kPi));
   const double rudder_deg = frame.rudder_rad * 180.0 / kPi;
   rows.push_back("rudder " + (std::abs(rudder_deg) < 0.05 ? std::string("midships")
                                                           : format("%.1f\u00b0", std::abs(rudder_deg)) +

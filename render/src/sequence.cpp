@@ -19,20 +19,18 @@
 #include <thread>
 #include <utility>
 
+#include "common/math.hpp"
+
 namespace render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 double lerp(double a, double b, double s) { return a + (b - a) * s; }
 
 // Interpolates an angle along the short way round.
-double lerp_angle(double a, double b, double s) {
-  double d = std::fmod(b - a + kPi, 2.0 * kPi);
-  if (d < 0.0) d += 2.0 * kPi;
-  return a + (d - kPi) * s;
-}
+double lerp_angle(double a, double b, double s) { return a + common::wrap_angle_rad(b - a) * s; }
 
 // NaN-aware: a NaN at either end gives the earlier value.
 double lerp_optional(double a, double b, double s) {

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
+
 namespace render {
 
 namespace {
@@ -13,7 +15,7 @@ namespace {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 // Canal particulars (earth frame, metres).
 constexpr double kCanalLength_m = 3000.0;

@@ -6,10 +6,10 @@
 
 #include <cmath>
 #include <map>
-#include <numbers>
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
 #include "engine/canal.hpp"
 #include "engine/canal_bodies.hpp"
 
@@ -32,7 +32,7 @@ struct TestBox {
   btRigidBody body;
 };
 
-constexpr double kPi = std::numbers::pi;
+using common::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 engine::CanalConfig rectangular(double length_m, double width_m, double depth_m) {

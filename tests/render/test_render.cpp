@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
 #include "render/image.hpp"
 #include "render/plot.hpp"
 #include "render/renderer.hpp"
@@ -33,7 +34,7 @@ using render::Image;
 using render::Renderer;
 using render::RenderSettings;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 constexpr int kW = 320, kH = 180;
 
 // The fixed synthetic snapshot every image test draws: a 2000-triangle hull near the starboard bank.

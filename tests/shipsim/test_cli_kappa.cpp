@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include "common/math.hpp"
 #include "test_support/cli.hpp"
 
 #include <cmath>
@@ -17,7 +18,7 @@
 namespace {
 
 const std::string kFerries = std::string(SHIPSIM_HYDRO_DATA_DIR) + "/nasu_car_ferries.csv";
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 using shipsim_test::CliRun;
 using shipsim_test::run_shipsim;

@@ -2,13 +2,13 @@
 // Physical constants and the unit conversions allowed at the edges (scene files, CLI, reports).
 // Inside the code everything is SI: m, s, kg, N, rad (MODELS.md section 1).
 
-#include <numbers>
+#include "common/math.hpp"
 
 namespace hydro {
 
 inline constexpr double kGravity_m_s2 = 9.81;           // standard gravity used throughout (m/s^2)
 inline constexpr double kSeaWaterDensity_kg_m3 = 1025;  // Matsumura 1977: 104.5 kgf s^2/m^4
-inline constexpr double kPi = std::numbers::pi;
+using common::kPi;                                      // the one pi (common/math.hpp)
 
 inline constexpr double kMetresPerSecondPerKnot = 1852.0 / 3600.0;
 
