@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common/file.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/kappa.hpp"
 #include "hydro/nasu_hull.hpp"
@@ -244,31 +245,6 @@ std::string format(double value) {
   return buffer;
 }
 
-// Writes text to path whole or not at all: a temporary file in the same folder, then rename.
-void write_whole(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  std::filesystem::path temp = target;
-  temp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (temporary file " + temp.string() + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temp, target, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error(path + ": cannot rename the temporary file into place: " + error.message());
-  }
-}
-
 int run_fleet(Method method, const Args& args, hydro::KatoShipType ship_type) {
   const std::string path = args.required_text("csv");
   hydro::CsvTable table;
@@ -325,7 +301,7 @@ int run_fleet(Method method, const Args& args, hydro::KatoShipType ship_type) {
     out << "mean_abs_rel_error=NA max_abs_rel_error=NA\n";
   }
   if (auto out_path = args.text("out")) {
-    write_whole(*out_path, out.str());
+    common::write_file_atomically(*out_path, out.str());
   } else {
     std::cout << out.str();
   }

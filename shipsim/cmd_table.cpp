@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "command.hpp"
+#include "common/file.hpp"
 #include "scenes/sweep.hpp"
 
 namespace {
@@ -121,8 +122,8 @@ int run_table(const std::vector<std::string>& arguments) {
       "up to which every track keeps its sway inside the limit line |y| <= b/2 - B.\n" +
       text;
   if (skipped) text += "\n(" + std::to_string(skipped) + " case(s) not ok and left out)\n";
-  scenes::write_file_atomically(dir / "navigable_width.csv", csv_text);
-  scenes::write_file_atomically(dir / "navigable_width.txt", text);
+  common::write_file_atomically(dir / "navigable_width.csv", csv_text);
+  common::write_file_atomically(dir / "navigable_width.txt", text);
   std::cout << text;
   if (!args.flag("quiet")) {
     std::cerr << "shipsim table: " << rows.size() << " row(s); wrote "

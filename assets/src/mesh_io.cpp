@@ -31,6 +31,8 @@
 #include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/file.hpp"
+
 namespace assets {
 
 namespace {
@@ -862,25 +864,11 @@ void export_mesh(const TriangleMesh& mesh_H, const std::filesystem::path& path, 
   if (blob->next != nullptr)
     throw MeshFileError("export " + quoted(path) + ": format '" + id + "' needs more than one file");
 
-  // Temporary file beside the target, then rename: the target is whole or untouched.
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw MeshFileError("export: cannot write " + quoted(temp));
-    out.write(static_cast<const char*>(blob->data), static_cast<std::streamsize>(blob->size));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temp);
-      throw MeshFileError("export: writing " + quoted(temp) + " failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp);
-    throw MeshFileError("export: cannot rename " + quoted(temp) + " to " + quoted(path) + ": " +
-                        ec.message());
+  // The target is whole or untouched (common/file.hpp).
+  try {
+    common::write_file_atomically(path, std::string_view(static_cast<const char*>(blob->data), blob->size));
+  } catch (const common::FileError& error) {
+    throw MeshFileError(std::string("export: ") + error.what());
   }
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <system_error>
 
+#include "common/file.hpp"
+
 namespace render {
 
 namespace {
@@ -35,6 +37,12 @@ void png_error_handler(png_structp png, png_const_charp message) {
 
 void png_warning_handler(png_structp, png_const_charp) {}
 
+// libpng's output callback: appends to the std::string given to png_set_write_fn.
+void append_bytes(png_structp png, png_bytep data, png_size_t size) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
+}
+void flush_nothing(png_structp) {}  // (a null flush callback would be libpng's fflush of the io pointer)
+
 }  // namespace
 
 void write_png(const Image& image, const std::filesystem::path& path) {
@@ -42,11 +50,9 @@ void write_png(const Image& image, const std::filesystem::path& path) {
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
     png_fail(path, "image has no pixels or a wrong buffer size");
   }
-  const std::filesystem::path temp = path.string() + ".tmp";
-  std::string error;
+  // Encoded in memory, then written whole (common/file.hpp).
+  std::string error, bytes;
   {
-    FileCloser out{std::fopen(temp.c_str(), "wb")};
-    if (out.file == nullptr) png_fail(path, "cannot open " + temp.string() + " for writing");
     png_structp png =
         png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_error_handler, png_warning_handler);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -57,7 +63,7 @@ void write_png(const Image& image, const std::filesystem::path& path) {
     std::vector<png_const_bytep> rows(static_cast<std::size_t>(image.height));
     for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = image.pixel(0, y);
     if (setjmp(png_jmpbuf(png)) == 0) {
-      png_init_io(png, out.file);
+      png_set_write_fn(png, &bytes, append_bytes, flush_nothing);
       // Fixed compression settings; no tIME, gAMA or text chunks, so the bytes depend on the pixels only.
       // zlib level 1 with no row filter: libpng's adaptive filter choice is most of the time at 1280x720
       // (a demo frame: about 24 ms at level 3 with adaptive filters, 5 ms here, 69 KB instead of 66 KB).
@@ -73,17 +79,12 @@ void write_png(const Image& image, const std::filesystem::path& path) {
       error = "libpng failed";
     }
     png_destroy_write_struct(&png, &info);
-    if (error.empty() && std::fflush(out.file) != 0) error = "write failed (disk full?)";
   }
-  if (!error.empty()) {
-    std::remove(temp.c_str());
-    png_fail(path, error);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    png_fail(path, "cannot rename the temporary file: " + ec.message());
+  if (!error.empty()) png_fail(path, error);
+  try {
+    common::write_file_atomically(path, bytes);
+  } catch (const common::FileError& e) {
+    png_fail(path, e.reason());
   }
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/file.hpp"
 #include "common/math.hpp"
 #include "text.hpp"
 
@@ -587,22 +588,7 @@ std::string timeseries_svg(const std::vector<PlotRun>& runs, const TimeSeriesSet
 }
 
 void write_text_file(const std::string& text, const std::filesystem::path& path) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + temp.string() + " for writing");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
+  common::write_file_atomically(path, text);
 }
 
 }  // namespace render

@@ -19,6 +19,7 @@
 #include <thread>
 #include <utility>
 
+#include "common/format.hpp"
 #include "common/math.hpp"
 
 namespace render {
@@ -35,6 +36,16 @@ double lerp_angle(double a, double b, double s) { return a + common::wrap_angle_
 // NaN-aware: a NaN at either end gives the earlier value.
 double lerp_optional(double a, double b, double s) {
   return std::isnan(a) || std::isnan(b) ? a : lerp(a, b, s);
+}
+
+// Puts ffmpeg's log in place for the user (best effort: the error that follows names it).
+void keep(std::unique_ptr<common::AtomicFile>& log) {
+  if (log == nullptr) return;
+  try {
+    log->commit();
+  } catch (const common::FileError&) {
+  }
+  log.reset();
 }
 
 std::string shell_quote(const std::string& s) {
@@ -195,7 +206,6 @@ std::filesystem::path find_executable(const std::string& name) {
 Mp4Writer::Mp4Writer(const std::filesystem::path& mp4_path, int width_px, int height_px, double fps,
                      const std::string& ffmpeg)
     : path_(mp4_path),
-      temp_path_(mp4_path.string() + ".tmp.mp4"),
       log_path_(mp4_path.string() + ".ffmpeg.log"),
       width_px_(width_px),
       height_px_(height_px) {
@@ -209,15 +219,16 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& mp4_path, int width_px, int he
                              std::to_string(width_px) + "x" + std::to_string(height_px) + ")");
   }
   if (!(fps > 0.0)) throw std::runtime_error("MP4 fps must be > 0");
-  char rate[32];
-  std::snprintf(rate, sizeof rate, "%.6g", fps);
+  const std::string rate = common::format_g(fps, 6);
+  video_ = std::make_unique<common::AtomicFile>(path_);
+  log_ = std::make_unique<common::AtomicFile>(log_path_);
   // -bitexact and one thread keep the file the same run to run.
-  const std::string command = shell_quote(exe.string()) +
-                              " -y -hide_banner -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
-                              std::to_string(width_px) + "x" + std::to_string(height_px) + " -r " + rate +
-                              " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 20 -threads 1"
-                              " -fflags +bitexact -flags:v +bitexact -movflags +faststart -f mp4 " +
-                              shell_quote(temp_path_.string()) + " 2> " + shell_quote(log_path_.string());
+  const std::string command =
+      shell_quote(exe.string()) + " -y -hide_banner -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
+      std::to_string(width_px) + "x" + std::to_string(height_px) + " -r " + rate +
+      " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 20 -threads 1"
+      " -fflags +bitexact -flags:v +bitexact -movflags +faststart -f mp4 " +
+      shell_quote(video_->temporary_path().string()) + " 2> " + shell_quote(log_->temporary_path().string());
   pipe_ = popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg: " + std::string(std::strerror(errno)));
 }
@@ -226,8 +237,6 @@ Mp4Writer::~Mp4Writer() {
   if (pipe_ != nullptr) {
     IgnoreSigpipe guard;
     pclose(pipe_);
-    std::error_code ec;
-    std::filesystem::remove(temp_path_, ec);
   }
 }
 
@@ -240,6 +249,7 @@ void Mp4Writer::write(const Image& frame) {
   }
   IgnoreSigpipe guard;
   if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size()) {
+    keep(log_);
     throw std::runtime_error("MP4 " + path_.string() + ": ffmpeg stopped reading (see " + log_path_.string() +
                              ")");
   }
@@ -252,15 +262,15 @@ void Mp4Writer::finish() {
   pipe_ = nullptr;
   std::error_code ec;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(temp_path_, ec);
+    video_.reset();
+    keep(log_);
     const int code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     throw std::runtime_error("ffmpeg failed with exit status " + std::to_string(code) +
                              " (log: " + log_path_.string() + "): no MP4 written");
   }
-  std::filesystem::rename(temp_path_, path_, ec);
-  if (ec)
-    throw std::runtime_error("MP4 " + path_.string() + ": cannot rename the temporary file: " + ec.message());
-  std::filesystem::remove(log_path_, ec);
+  log_.reset();
+  video_->commit();
+  std::filesystem::remove(log_path_, ec);  // a failed run's log
 }
 
 SequenceReport render_sequence(Renderer& renderer, std::span<const FrameState> states,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/file.hpp"
 #include "scenes/sweep.hpp"
 
 namespace scenes {
@@ -36,17 +37,15 @@ void write_run_outputs(const Scene& scene, const RunReport& report, const std::f
   for (const auto& file : scene.referenced_files) {
     const auto inputs = out_dir / "inputs";
     std::filesystem::create_directories(inputs);
-    const auto target = inputs / file.filename();
-    const auto temporary = std::filesystem::path(target.string() + ".partial");
-    std::filesystem::copy_file(file, temporary, std::filesystem::copy_options::overwrite_existing);
-    std::filesystem::rename(temporary, target);
+    common::copy_file_atomically(file, inputs / file.filename());
     renames.emplace_back(file, "inputs/" + file.filename().string());
   }
-  write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
+  common::write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
   if (scene.write_timeseries)
-    write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
-  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report).dump(2) + "\n");
-  write_file_atomically(out_dir / "summary.json", summary_json(report, scene).dump(2) + "\n");
+    common::write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
+  if (scene.write_events)
+    common::write_file_atomically(out_dir / "events.json", events_json(report).dump(2) + "\n");
+  common::write_file_atomically(out_dir / "summary.json", summary_json(report, scene).dump(2) + "\n");
 }
 
 }  // namespace scenes

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -16,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/file.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
@@ -424,22 +427,6 @@ ResultsTable read_results(const std::filesystem::path& csv_path) {
   return table;
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " +
-                             ec.message());
-}
-
 namespace {
 
 std::string table_text(const std::vector<std::string>& header, std::vector<std::vector<std::string>> rows) {
@@ -485,7 +472,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     }
     for (const auto& row : existing.rows) done.insert(std::stoull(row[0]));
   } else {
-    write_file_atomically(results_path, csv_line(header) + "\n");
+    common::write_file_atomically(results_path, csv_line(header) + "\n");
   }
   {
     nlohmann::ordered_json manifest;
@@ -495,7 +482,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     for (const auto& axis : spec.axes) manifest["axes"][axis.key] = axis.values;
     manifest["total_cases"] = cases.size();
     manifest["shard"] = std::to_string(options.shard_index + 1) + "/" + std::to_string(options.shard_count);
-    write_file_atomically(out_dir / "sweep.json", manifest.dump(2) + "\n");
+    common::write_file_atomically(out_dir / "sweep.json", manifest.dump(2) + "\n");
   }
 
   std::vector<const SweepCase*> todo;
@@ -513,8 +500,10 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   }
 
   // Append-only results: one write(2) of a whole line per case, O_APPEND, so a kill leaves whole rows.
-  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND);
-  if (fd < 0) throw std::runtime_error("cannot append to " + results_path.string());
+  // Never through a link (results.csv is the regular file written above).
+  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    throw std::runtime_error("cannot append to " + results_path.string() + ": " + std::strerror(errno));
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> finished{0};
@@ -573,7 +562,8 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
         }
         const auto written = ::write(fd, line.data(), line.size());
         if (written != static_cast<ssize_t>(line.size())) {
-          write_error = "cannot append to " + results_path.string();
+          write_error = "cannot append to " + results_path.string() + ": " +
+                        (written < 0 ? std::string(std::strerror(errno)) : "a short write (disk full?)");
           stop = true;
           return;
         }
@@ -598,7 +588,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   // A complete shard: rewrite sorted by case, through a temporary file.
   if (!stop.load()) {
     const auto table = read_results(results_path);
-    write_file_atomically(results_path, table_text(table.header, table.rows));
+    common::write_file_atomically(results_path, table_text(table.header, table.rows));
   }
   stats.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return stats;
@@ -630,7 +620,7 @@ std::size_t merge_results(const std::vector<std::filesystem::path>& inputs,
   std::vector<std::vector<std::string>> sorted;
   for (auto& [index, row] : rows) sorted.push_back(row);
   std::filesystem::create_directories(out_dir);
-  write_file_atomically(out_dir / "results.csv", table_text(header, sorted));
+  common::write_file_atomically(out_dir / "results.csv", table_text(header, sorted));
   return sorted.size();
 }
 

@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "common/file.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "render/snapshot.hpp"
@@ -40,8 +42,9 @@ class Mp4Writer {
 
  private:
   std::filesystem::path path_;
-  std::filesystem::path temp_path_;
   std::filesystem::path log_path_;
+  // The MP4 and ffmpeg's log, each written by ffmpeg into a temporary file created here (common/file.hpp).
+  std::unique_ptr<common::AtomicFile> video_, log_;
   int width_px_;
   int height_px_;
   std::FILE* pipe_ = nullptr;

@@ -111,8 +111,4 @@ struct ResultsTable {
 };
 ResultsTable read_results(const std::filesystem::path& csv_path);
 
-// Writes text to path through a temporary file in the same folder and a rename, so a reader never sees a
-// half-written file. Throws std::runtime_error on failure.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace scenes
