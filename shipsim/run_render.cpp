@@ -10,6 +10,7 @@
 #include "assets/hull_generator.hpp"
 #include "assets/mesh_checks.hpp"
 #include "command.hpp"
+#include "common/file.hpp"
 #include "engine/canal.hpp"
 #include "hydro/csv.hpp"
 #include "render/run_table.hpp"
@@ -135,10 +136,11 @@ std::vector<render::EventMarker> read_events(const std::filesystem::path& path,
                                              const engine::CanalGeometry& canal) {
   std::vector<render::EventMarker> markers;
   if (!std::filesystem::exists(path)) return markers;
-  std::ifstream in(path);
   nlohmann::json events;
   try {
-    events = nlohmann::json::parse(in);
+    events = nlohmann::json::parse(common::read_file(path, hydro::kMaxCsvFileBytes));
+  } catch (const common::FileError& error) {
+    throw UsageError(error.what());
   } catch (const nlohmann::json::exception& error) {
     throw UsageError(path.string() + ": not valid JSON (" + error.what() + ")");
   }

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file.hpp"
+
 namespace hydro {
 namespace {
 
@@ -65,13 +67,18 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
   return table;
 }
 
-CsvTable CsvTable::read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw CsvError(path + ": cannot open file");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  return parse(buffer.str(), path);
+std::string read_csv_text(const std::string& path) {
+  try {
+    return common::read_file(path, kMaxCsvFileBytes);
+  } catch (const common::FileError& error) {
+    const auto kind = error.kind();
+    if (kind == common::FileError::Kind::kNotFound || kind == common::FileError::Kind::kCannotOpen)
+      throw CsvError(path + ": cannot open file");
+    throw CsvError(error.what());
+  }
 }
+
+CsvTable CsvTable::read_file(const std::string& path) { return parse(read_csv_text(path), path); }
 
 std::optional<std::size_t> CsvTable::find_column(const std::string& name) const {
   for (std::size_t i = 0; i < columns_.size(); ++i) {

@@ -170,11 +170,7 @@ LoadedDerivatives parse_derivatives(const std::string& csv_text, const std::stri
 }
 
 LoadedDerivatives load_derivatives(const std::string& path, std::optional<RudderSign> source_sign) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw CsvError(path + ": cannot open file");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  return parse_derivatives(buffer.str(), path, source_sign);
+  return parse_derivatives(read_csv_text(path), path, source_sign);
 }
 
 double counter_rudder_ratio(const PrimeDerivatives& prime) { return std::abs(prime.Y_delta / prime.N_delta); }

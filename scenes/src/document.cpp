@@ -8,6 +8,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "common/file.hpp"
+
 namespace scenes {
 
 namespace {
@@ -606,16 +608,20 @@ Document parse_document(const std::string& text, const std::string& source_name,
   return document;
 }
 
+std::string read_scene_text(const std::filesystem::path& path, const std::string& what) {
+  try {
+    return common::read_file(path, kMaxSceneFileBytes);
+  } catch (const common::FileError& error) {
+    const bool missing = error.kind() == common::FileError::Kind::kNotFound;
+    throw SceneError({{path.string(), 0, 0, "",
+                       missing ? "cannot read the " + what + " (does it exist?)" : error.reason()}});
+  }
+}
+
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
                        const std::vector<Override>& overrides, bool keep_going) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw SceneError({{path.string(), 0, 0, "", "cannot read the file (does it exist?)"}});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides, keep_going);
+  return parse_document(read_scene_text(path, "file"), path.string(), path.parent_path(), schema, overrides,
+                        keep_going);
 }
 
 std::string emit_yaml(const YAML::Node& node) {

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common/file.hpp"
+#include "hydro/csv.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
@@ -158,12 +159,9 @@ Diagnostic at(const std::string& file, const YAML::Node& node, const std::string
   return {file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, key, message};
 }
 
+// A results.csv (common/file.hpp; the CSV inputs' cap).
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return common::read_file(path, hydro::kMaxCsvFileBytes);
 }
 
 }  // namespace
@@ -174,11 +172,7 @@ double evaluate_expression(const std::string& expression,
 }
 
 SweepSpec load_sweep(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError({{path.string(), 0, 0, "", "cannot read the sweep file (does it exist?)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), path.string(), path.parent_path());
+  return parse_sweep(read_scene_text(path, "sweep file"), path.string(), path.parent_path());
 }
 
 SweepSpec parse_sweep(const std::string& text, const std::string& source_name,

@@ -2,6 +2,7 @@
 // A small reader for the numeric CSV tables the papers give (and users supply in the same layout):
 // '#' lines are comments, the first other line names the columns, every later line is one row.
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,14 @@ class CsvError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The largest CSV file read (2 GiB: a time series written under the default run.limits.max_output_MiB
+// reads back).
+inline constexpr std::uint64_t kMaxCsvFileBytes = 2048ull * 1024 * 1024;
+
+// The text of a CSV file (common::read_file). Throws CsvError "PATH: cannot open file", or naming what is
+// wrong: not a regular file (a FIFO or device: refused without blocking), over kMaxCsvFileBytes.
+std::string read_csv_text(const std::string& path);
 
 // One parsed table. Cells are kept as text; number() converts and reports the cell's position on failure.
 class CsvTable {

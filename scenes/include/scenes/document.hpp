@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -54,7 +55,15 @@ struct Document {
 Document parse_document(const std::string& text, const std::string& source_name,
                         const std::filesystem::path& directory, const KeySpec& schema,
                         const std::vector<Override>& overrides = {}, bool keep_going = false);
-// Reads the file (a SceneError naming it if it cannot be read) and parses it.
+// The largest scene or sweep file read (64 MiB): a larger one is refused with a SceneError naming the limit.
+inline constexpr std::uint64_t kMaxSceneFileBytes = 64ull * 1024 * 1024;
+
+// The text of a scene or sweep file (what: "file", "sweep file", for the message of a missing one). Throws a
+// SceneError naming the file when it is missing, not a regular file (a FIFO or device: refused without
+// blocking) or over kMaxSceneFileBytes.
+std::string read_scene_text(const std::filesystem::path& path, const std::string& what);
+
+// Reads the file (read_scene_text) and parses it.
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
                        const std::vector<Override>& overrides = {}, bool keep_going = false);
 
