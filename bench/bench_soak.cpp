@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "common/format.hpp"
 #include "scenes/diagnostics.hpp"
 #include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
@@ -43,12 +44,7 @@ class Draw {
   std::mt19937_64 rng_;
 };
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string num(double value) { return common::format_g(value, 6); }
 
 // One random scene inside the schema's ranges and the loader's cross-key rules (draft below depth, the hull
 // inside the canal at the start, a flat bed between sloped banks, the reference engine only where it

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common/format.hpp"
 #include "interrupt.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
@@ -15,10 +16,7 @@
 namespace {
 
 std::string metres(double value) {
-  if (!std::isfinite(value)) return "n/a";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f m", value);
-  return buffer;
+  return std::isfinite(value) ? common::format_fixed(value, 2) + " m" : "n/a";
 }
 
 int run_check(const std::vector<std::string>& arguments) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "common/format.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/derivatives.hpp"
 #include "hydro/nomoto.hpp"
@@ -58,10 +59,7 @@ const char* sign_name(hydro::RudderSign sign) {
 
 // A number for the table: fixed digits, or "complex" for a NaN time constant.
 std::string cell(double value, int digits) {
-  if (value != value) return "complex";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
+  return value != value ? "complex" : common::format_fixed(value, digits);
 }
 
 int run_indices(const std::vector<std::string>& arguments) {

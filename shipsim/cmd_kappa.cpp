@@ -22,6 +22,7 @@
 
 #include "command.hpp"
 #include "common/file.hpp"
+#include "common/format.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/kappa.hpp"
 #include "hydro/nasu_hull.hpp"
@@ -239,11 +240,7 @@ Estimate estimate(Method method, const Source& source, hydro::KatoShipType ship_
   return out;
 }
 
-std::string format(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
+std::string format(double value) { return common::format_g(value, 6); }
 
 int run_fleet(Method method, const Args& args, hydro::KatoShipType ship_type) {
   const std::string path = args.required_text("csv");

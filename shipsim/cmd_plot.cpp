@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 #include "command.hpp"
 #include "common/math.hpp"
+#include "common/parse.hpp"
 #include "engine/canal.hpp"
 #include "hydro/csv.hpp"
 #include "render/image.hpp"
@@ -103,18 +105,6 @@ void add_canal(render::CanalPlan& plan, const engine::CanalConfig& config, doubl
   if (!plan.centreline) plan.centreline = std::move(axis);
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  try {
-    if (x != std::string::npos) {
-      const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
-      if (w >= 200 && h >= 120 && w <= 10000 && h <= 10000) return {w, h};
-    }
-  } catch (const std::exception&) {
-  }
-  throw shipsim::UsageError("--size " + text + ": expected WIDTHxHEIGHT in pixels, at least 200x120");
-}
-
 int run_plot(const std::vector<std::string>& arguments) {
   const shipsim::Args args(arguments, {"out", "label", "size", "outline-every", "title"}, {"quiet"});
   if (args.positional().empty()) throw shipsim::UsageError("expected one or more RUN_DIR folders");
@@ -159,7 +149,13 @@ int run_plot(const std::vector<std::string>& arguments) {
     if (*outline < 0.0) throw shipsim::UsageError("--outline-every: expected ship lengths >= 0 (0 = none)");
     track.outline_every_lengths = *outline;
   }
-  if (const auto size = args.text("size")) std::tie(track.width_px, track.height_px) = parse_size(*size);
+  if (const auto size = args.text("size")) {
+    try {
+      std::tie(track.width_px, track.height_px) = common::parse_size(*size, {200, 120, 10000, 10000});
+    } catch (const std::invalid_argument& error) {
+      throw shipsim::UsageError(std::string("--size: ") + error.what());
+    }
+  }
   render::TimeSeriesSettings series;
   series.ship_breadth_m = ship.B_m;
   series.title = args.text("title").value_or("time series");

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "common/format.hpp"
 #include "common/math.hpp"
 #include "engine/ship_model.hpp"
 #include "hydro/surge.hpp"
@@ -27,12 +28,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+std::string number_text(double value) { return common::format_g(value, 12); }
 
 struct Track {
   std::vector<double> t, x, y, heading_deg, rudder_deg;

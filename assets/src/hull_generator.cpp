@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/format.hpp"
 #include "common/math.hpp"
 
 namespace assets {
@@ -15,11 +16,7 @@ namespace {
 
 using common::kPi;
 
-std::string fmt(double value) {
-  std::ostringstream out;
-  out << std::setprecision(4) << value;
-  return out.str();
-}
+std::string fmt(double value) { return common::format_g(value, 4); }
 
 // The calibrated deck coefficients (see hull_generator.hpp), or the reason they do not exist.
 struct DeckCoefficients {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/format.hpp"
 #include "common/math.hpp"
 
 namespace assets {
@@ -21,11 +22,7 @@ namespace {
 
 using common::kPi;
 
-std::string format_m(double value_m) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(value_m < 10 ? 3 : 2) << value_m;
-  return out.str();
-}
+std::string format_m(double value_m) { return common::format_fixed(value_m, value_m < 10 ? 3 : 2); }
 
 // Quantised key of a position for welding with a tolerance.
 struct CellKey {

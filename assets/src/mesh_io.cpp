@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/file.hpp"
+#include "common/format.hpp"
 
 namespace assets {
 
@@ -50,11 +51,7 @@ std::string quoted(const std::filesystem::path& path) {
   return out;
 }
 
-std::string fmt(double value, int precision = 4) {
-  std::ostringstream out;
-  out << std::setprecision(precision) << value;
-  return out.str();
-}
+std::string fmt(double value, int precision = 4) { return common::format_g(value, precision); }
 
 // The whole file as bytes (only used for the cheap header scans).
 std::string read_all(const std::filesystem::path& path) {

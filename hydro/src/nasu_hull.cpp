@@ -8,17 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "common/format.hpp"
 #include "hydro/units.hpp"
 
 namespace hydro {
 namespace {
 
 // Formats a double for messages with 4 significant digits.
-std::string fmt(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string fmt(double value) { return common::format_g(value, 4); }
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("Nasu hull form: " + message);

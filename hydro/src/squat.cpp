@@ -6,16 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/format.hpp"
 #include "hydro/units.hpp"
 
 namespace hydro {
 namespace {
 
-std::string fmt(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string fmt(double value) { return common::format_g(value, 4); }
 
 // Validates the common inputs; throws std::invalid_argument naming the field.
 void validate(const SquatInputs& in, const char* function) {

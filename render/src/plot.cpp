@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "common/file.hpp"
+#include "common/format.hpp"
 #include "common/math.hpp"
 #include "text.hpp"
 
@@ -94,9 +95,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 std::string tick_label(double v, double step) {
   const int decimals = step >= 1.0 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
+  return common::format_fixed(v, decimals);
 }
 
 // ---- Raster output --------------------------------------

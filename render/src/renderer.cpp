@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "common/math.hpp"
+#include "common/parse.hpp"
 #include "gl.hpp"
 #include "text.hpp"
 #include "water.hpp"
@@ -369,19 +370,7 @@ Rgba lit_water(const Camera& cam, const Vector3d& q_E) {
 }  // namespace
 
 std::pair<int, int> parse_size(std::string_view text) {
-  const auto x = text.find('x');
-  int w = 0, h = 0;
-  bool ok = x != std::string_view::npos && x > 0 && x + 1 < text.size();
-  for (std::size_t i = 0; ok && i < text.size(); ++i) {
-    if (i == x) continue;
-    ok = text[i] >= '0' && text[i] <= '9' && (i < x ? w : h) < 100000;
-    if (ok) (i < x ? w : h) = (i < x ? w : h) * 10 + (text[i] - '0');
-  }
-  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192) {
-    throw std::invalid_argument("size '" + std::string(text) +
-                                "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720 (16..8192)");
-  }
-  return {w, h};
+  return common::parse_size(text, {16, 16, 8192, 8192});
 }
 
 CameraKind parse_camera(std::string_view name) {

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "common/file.hpp"
+#include "common/format.hpp"
 
 namespace scenes {
 
@@ -83,13 +84,6 @@ NumberParse parse_double(const std::string& raw, double& value) {
   if (result.ec != std::errc() || result.ptr != end) return NumberParse::kNotANumber;
   if (!std::isfinite(value)) return NumberParse::kNotFinite;
   return NumberParse::kOk;
-}
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
 }
 
 // All "section.key" paths of a schema, for suggestions across sections.
@@ -210,7 +204,7 @@ class Validator {
         }
         if (static_cast<double>(node.size()) < spec.min) {
           error(at, path,
-                "expected at least " + format_number(spec.min) + " entries, got " +
+                "expected at least " + common::format_g(spec.min, 12) + " entries, got " +
                     std::to_string(node.size()));
         }
         for (std::size_t i = 0; i < node.size(); ++i) {

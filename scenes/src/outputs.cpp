@@ -4,13 +4,13 @@
 #include <cstdio>
 
 #include "common/file.hpp"
+#include "common/format.hpp"
 #include "scenes/sweep.hpp"
 
 namespace scenes {
 
 std::string timeseries_csv(const TimeSeries& timeseries) {
   std::string text = csv_line(timeseries.columns) + "\n";
-  char buffer[64];
   for (const auto& row : timeseries.rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (!std::isfinite(row[i])) {
@@ -19,8 +19,8 @@ std::string timeseries_csv(const TimeSeries& timeseries) {
         if (i) text += ",";
         continue;
       }
-      std::snprintf(buffer, sizeof buffer, i ? ",%.10g" : "%.10g", row[i]);
-      text += buffer;
+      if (i) text += ",";
+      common::append_g(text, row[i], 10);
     }
     text += "\n";
   }

@@ -6,6 +6,7 @@
 
 #include "hydro/units.hpp"
 
+#include "common/format.hpp"
 #include "engine/simulation.hpp"
 
 namespace scenes {
@@ -23,13 +24,7 @@ void wall_flag_warnings(const hydro::WallRangeFlags& flags, std::vector<std::str
   if (flags.depth_outside_table) warnings.push_back("wall depth factor: h/d outside 1.2..7.9, clamped");
 }
 
-std::string number_text(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
+std::string number_text(double value) { return std::isnan(value) ? "nan" : common::format_g(value, 6); }
 
 RunReport run_reference_engine(const Scene& scene, const RunOptions& options) {
   const ReferenceSetup setup = reference_setup(scene);
@@ -276,9 +271,7 @@ RunReport run_bullet_engine(const Scene& scene, const RunOptions& options) {
 std::string fixed(double value, int decimals) {
   if (std::isnan(value)) return "";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  std::string text = buffer;
+  std::string text = common::format_fixed(value, decimals);
   if (text == "-0" || text.find_first_not_of("-0.") == std::string::npos) {
     // "-0.000" -> "0.000": the sign of a rounded zero is noise.
     if (text[0] == '-') text = text.substr(1);

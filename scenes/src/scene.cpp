@@ -8,6 +8,7 @@
 
 #include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
+#include "common/format.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
 
@@ -31,12 +32,7 @@ class Checks {
   std::vector<Diagnostic> diagnostics_;
 };
 
-std::string fmt(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string fmt(double value) { return common::format_g(value, 6); }
 
 engine::ControlMode control_mode(const std::string& name) {
   if (name == "scheduled") return engine::ControlMode::scheduled;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/format.hpp"
 #include "scenes/document.hpp"
 
 namespace scenes {
@@ -563,12 +564,7 @@ void reference_section(const KeySpec& spec, const std::string& prefix, std::ostr
   }
 }
 
-std::string format_bound(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
+std::string format_bound(double v) { return common::format_g(v, 10); }
 
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common/file.hpp"
+#include "common/format.hpp"
 #include "hydro/csv.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
@@ -141,13 +142,6 @@ class Expression {
   std::size_t pos_ = 0;
 };
 
-std::string format_value(double value) {
-  // 10 significant digits remove the floating-point noise of from + i * step.
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
 bool parse_number_text(const std::string& text, double& value) {
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   return result.ec == std::errc() && result.ptr == text.data() + text.size() && std::isfinite(value);
@@ -257,8 +251,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source_name,
           errors.push_back(at(source_name, values, key_path, "the range has more than 1e6 values"));
           continue;
         }
+        // 10 significant digits remove the floating-point noise of from + i * step.
         for (int i = 0; i < static_cast<int>(count); ++i)
-          axis.values.push_back(format_value(from + i * step));
+          axis.values.push_back(common::format_g(from + i * step, 10));
       } else {
         errors.push_back(at(source_name, values, key_path,
                             "expected a list [a, b, ...] or a range {from: a, to: b, step: s}"));

@@ -1,18 +1,8 @@
 #include "scenes/trial.hpp"
 
-#include <sstream>
+#include "common/format.hpp"
 
 namespace scenes {
-namespace {
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
-}  // namespace
 
 std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, double duration_s,
                                       const std::string& origin) {
@@ -36,7 +26,7 @@ std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, doubl
   add("initial.yaw_rate_deg_s", "0");
   add("initial.rudder_deg", "0");
   add("run.engine", "bullet");
-  add("run.duration_s", number_text(duration_s));
+  add("run.duration_s", common::format_g(duration_s, 12));
   add("run.stop.at_limit_line", "false");
   add("run.stop.max_yaw_rate_deg_s", "0");
   add("run.stop.max_distance_m", "0");
