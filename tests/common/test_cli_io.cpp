@@ -12,6 +12,7 @@
 #include <string>
 
 #include "test_support/cli.hpp"
+#include "test_support/files.hpp"
 
 namespace {
 
@@ -20,13 +21,7 @@ using shipsim_test::CliRun;
 
 const fs::path kSource = SHIPSIM_SOURCE_DIR;
 
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("shipsim_test_cli_io_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return shipsim_test::scratch_dir("cli_io_" + name); }
 
 // Appending avoids GCC 12's false -Wrestrict on "literal" + string.
 std::string q(const fs::path& path) {

@@ -19,31 +19,17 @@
 #include <string>
 
 #include "common/file.hpp"
+#include "test_support/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using common::FileError;
 
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("shipsim_test_common_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return shipsim_test::scratch_dir("common_" + name); }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void put(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using shipsim_test::read_file;
+using shipsim_test::write_file;
 
 std::set<std::string> names_in(const fs::path& dir) {
   std::set<std::string> names;
@@ -86,9 +72,9 @@ TEST(CommonRead, ReadsARegularFileWhole) {
   std::string bytes(200000, 'a');
   bytes[1] = '\0';
   bytes.back() = '\n';
-  put(dir / "in.csv", bytes);
+  write_file(dir / "in.csv", bytes);
   EXPECT_EQ(common::read_file(dir / "in.csv", common::kMiB), bytes);
-  put(dir / "empty", "");
+  write_file(dir / "empty", "");
   EXPECT_EQ(common::read_file(dir / "empty", 0), "");
 }
 
@@ -123,7 +109,7 @@ TEST(CommonRead, DirectoryIsRefused) {
 
 TEST(CommonRead, OverTheCapIsRefusedNamingTheLimit) {
   const auto dir = scratch("read_cap");
-  put(dir / "big", std::string(1025, 'x'));
+  write_file(dir / "big", std::string(1025, 'x'));
   EXPECT_TRUE(throws_file_error([&] { common::read_file(dir / "big", 1024); }, FileError::Kind::kTooLarge,
                                 "big: 1025 bytes, over the limit of 1024 bytes"));
   EXPECT_EQ(common::read_file(dir / "big", 1025).size(), 1025u);
@@ -139,16 +125,16 @@ TEST(CommonRead, OverTheCapIsRefusedNamingTheLimit) {
 TEST(CommonWrite, WritesWholeAndLeavesOnlyTheTarget) {
   const auto dir = scratch("write");
   common::write_file_atomically(dir / "out.csv", "a,b\n1,2\n");
-  EXPECT_EQ(slurp(dir / "out.csv"), "a,b\n1,2\n");
+  EXPECT_EQ(read_file(dir / "out.csv"), "a,b\n1,2\n");
   common::write_file_atomically(dir / "out.csv", "replaced\n");
-  EXPECT_EQ(slurp(dir / "out.csv"), "replaced\n");
+  EXPECT_EQ(read_file(dir / "out.csv"), "replaced\n");
   EXPECT_EQ(names_in(dir), std::set<std::string>{"out.csv"});
   // A bare file name writes in the current folder.
   const auto cwd = fs::current_path();
   fs::current_path(dir);
   common::write_file_atomically("here.txt", "here\n");
   fs::current_path(cwd);
-  EXPECT_EQ(slurp(dir / "here.txt"), "here\n");
+  EXPECT_EQ(read_file(dir / "here.txt"), "here\n");
 }
 
 TEST(CommonWrite, ModeIsTheUmasksAsBefore) {
@@ -177,19 +163,19 @@ TEST(CommonWrite, TemporaryIsNewUniqueAndBesideTheTarget) {
   }
   first.write("first\n");
   first.commit();
-  EXPECT_EQ(slurp(dir / "results.csv"), "first\n");
+  EXPECT_EQ(read_file(dir / "results.csv"), "first\n");
 }
 
 TEST(CommonWrite, LinksAtTheOldTemporaryNamesAreNotFollowed) {
   // The copies this replaced wrote OUT/NAME.partial (or .tmp) opened following links and truncating: a link
   // planted there sent the output into (and over) the link's target.
   const auto dir = scratch("links");
-  put(dir / "victim", "keep me\n");
+  write_file(dir / "victim", "keep me\n");
   for (const char* suffix : {".partial", ".tmp"})
     fs::create_symlink(dir / "victim", dir / (std::string("out.csv") + suffix));
   common::write_file_atomically(dir / "out.csv", "output\n");
-  EXPECT_EQ(slurp(dir / "victim"), "keep me\n");
-  EXPECT_EQ(slurp(dir / "out.csv"), "output\n");
+  EXPECT_EQ(read_file(dir / "victim"), "keep me\n");
+  EXPECT_EQ(read_file(dir / "out.csv"), "output\n");
   EXPECT_TRUE(fs::is_symlink(dir / "out.csv.partial"));
 }
 
@@ -248,7 +234,7 @@ TEST(CommonWrite, FolderOfAnotherUserIsRefused) {
   EXPECT_TRUE(fs::is_empty(theirs));
   // Root's folders are trusted (the system temporary folder is root's).
   common::write_file_atomically(dir / "mine.json", "{}\n");
-  EXPECT_EQ(slurp(dir / "mine.json"), "{}\n");
+  EXPECT_EQ(read_file(dir / "mine.json"), "{}\n");
 }
 
 TEST(CommonWrite, MissingFolderNamesIt) {
@@ -274,7 +260,7 @@ TEST(CommonWrite, FullDiskSaysSoAndLeavesNoPartialFile) {
   // Injected ENOSPC: a real one needs a full file system (a tmpfs mount, not available to the suite). The
   // old writers left a 1 MiB .partial behind and said only "cannot write".
   const auto dir = scratch("write_full");
-  put(dir / "timeseries.csv", "old\n");
+  write_file(dir / "timeseries.csv", "old\n");
   EXPECT_TRUE(throws_file_error(
       [&] {
         common::AtomicFile file(dir / "timeseries.csv", &disk_full_after_4k);
@@ -283,14 +269,14 @@ TEST(CommonWrite, FullDiskSaysSoAndLeavesNoPartialFile) {
       },
       FileError::Kind::kIo, "timeseries.csv: cannot write: no space left on device"));
   EXPECT_EQ(names_in(dir), std::set<std::string>{"timeseries.csv"});
-  EXPECT_EQ(slurp(dir / "timeseries.csv"), "old\n");
+  EXPECT_EQ(read_file(dir / "timeseries.csv"), "old\n");
 }
 
 TEST(CommonWrite, RealWriteErrorLeavesNoPartialFile) {
   // A real error from the kernel: a file size limit (RLIMIT_FSIZE, EFBIG) in a child process, so that the
   // limit does not reach this test process's own output.
   const auto dir = scratch("write_efbig");
-  put(dir / "out.csv", "old\n");
+  write_file(dir / "out.csv", "old\n");
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -314,7 +300,7 @@ TEST(CommonWrite, RealWriteErrorLeavesNoPartialFile) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit failed, 11: wrong error, 12: no error";
   EXPECT_EQ(names_in(dir), std::set<std::string>{"out.csv"});
-  EXPECT_EQ(slurp(dir / "out.csv"), "old\n");
+  EXPECT_EQ(read_file(dir / "out.csv"), "old\n");
 }
 
 TEST(CommonWrite, AnUncommittedFileLeavesNothing) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "test_support/cli.hpp"
+#include "test_support/files.hpp"
 
 namespace scenes_test {
 
@@ -22,17 +23,8 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir;
 }
 
-inline std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-inline void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using shipsim_test::read_file;
+using shipsim_test::write_file;
 
 using CommandResult = shipsim_test::CliRun;
 
