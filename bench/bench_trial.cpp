@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "common/format.hpp"
 #include "common/math.hpp"
 #include "engine/simulation.hpp"
 #include "hydro/reference_integrator.hpp"
@@ -56,8 +57,7 @@ engine::ScenarioConfig trial_config(int step_divisor) {
   const std::filesystem::path file = std::filesystem::path(SHIPSIM_SOURCE_DIR) / "scenes/demo.yaml";
   const scenes::Scene base = scenes::load_scene(file);
   const double step_s = base.config.run.time_step_s / step_divisor;
-  char step_text[64];
-  std::snprintf(step_text, sizeof step_text, "%.17g", step_s);
+  const std::string step_text = common::format_g(step_s, 17);
   std::vector<scenes::Override> o = scenes::trial_overrides(base, false, kTrialDuration_s, "bench_trial");
   // The step divided, and a sample every (divided) step.
   std::erase_if(o, [](const scenes::Override& x) { return x.key_path == "outputs.interval_s"; });

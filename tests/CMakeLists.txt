@@ -1,12 +1,12 @@
 # Tests mirror the source folders; each subfolder builds one GoogleTest executable registered with CTest.
 # Test data files live beside the tests; SHIPSIM_TEST_DATA_DIR points at this folder.
 add_subdirectory(support)
-add_subdirectory(common)
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(scenes)
 add_subdirectory(shipsim)
+add_subdirectory(common)
 # Fuzz replay, the bounded fuzz run and the malformed-input tests (tests/fuzz/Smoke.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/Smoke.cmake)
