@@ -98,6 +98,23 @@ TEST(CliOutputs, RunIntoAFolderOfAnotherUserIsRefused) {
   EXPECT_TRUE(fs::is_empty(dir / "theirs"));
 }
 
+TEST(CliOutputs, RunOntoAFullDiskNamesItAndLeavesNoPartialFile) {
+  // The reported failure: a 1 MiB timeseries.csv.partial left behind and no word of a full disk.
+  const auto dir = scratch("full");
+  fs::create_directories(dir / "out");
+  const shipsim_test::FullDisk disk(dir / "out");
+  if (!disk.mounted())
+    GTEST_SKIP()
+        << "cannot mount a 64 KiB tmpfs here (needs root); tests/common/test_file.cpp injects ENOSPC";
+  const CliRun r =
+      shipsim("run " + q(kSource / "scenes/nomoto_turning.yaml") + " --out " + q(dir / "out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.output, "timeseries.csv: cannot write: no space left on device")) << r.output;
+  for (const auto& entry : fs::directory_iterator(dir / "out"))
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+}
+
 TEST(CliInputs, SceneThatIsAFifoIsRefusedAtOnce) {
   const auto dir = scratch("scene_fifo");
   ASSERT_EQ(::mkfifo((dir / "scene.yaml").c_str(), 0600), 0);

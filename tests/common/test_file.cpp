@@ -272,6 +272,19 @@ TEST(CommonWrite, FullDiskSaysSoAndLeavesNoPartialFile) {
   EXPECT_EQ(read_file(dir / "timeseries.csv"), "old\n");
 }
 
+TEST(CommonWrite, RealFullDiskSaysSoAndLeavesNoPartialFile) {
+  const auto dir = scratch("write_tmpfs");
+  const shipsim_test::FullDisk disk(dir);
+  if (!disk.mounted())
+    GTEST_SKIP() << "cannot mount a 64 KiB tmpfs here (needs root); the injected ENOSPC test covers it";
+  write_file(dir / "timeseries.csv", "old\n");
+  EXPECT_TRUE(throws_file_error(
+      [&] { common::write_file_atomically(dir / "timeseries.csv", std::string(common::kMiB, 'x')); },
+      FileError::Kind::kIo, "timeseries.csv: cannot write: no space left on device"));
+  EXPECT_EQ(names_in(dir), std::set<std::string>{"timeseries.csv"});
+  EXPECT_EQ(read_file(dir / "timeseries.csv"), "old\n");
+}
+
 TEST(CommonWrite, RealWriteErrorLeavesNoPartialFile) {
   // A real error from the kernel: a file size limit (RLIMIT_FSIZE, EFBIG) in a child process, so that the
   // limit does not reach this test process's own output.

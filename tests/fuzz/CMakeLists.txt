@@ -3,7 +3,7 @@
 #   - as a project of its own (cmake -S tests/fuzz), which the CTest test fuzz_smoke (Smoke.cmake) uses so that
 #     the smoke run configures and compiles only the sources the three parsers need.
 # The parsers' sources are compiled here, instrumented (-fsanitize=fuzzer-no-link,address,undefined), from
-# the explicit lists below: keep them in step with hydro/, assets/ and scenes/ CMakeLists.txt.
+# the explicit lists below: keep them in step with common/, hydro/, assets/ and scenes/ CMakeLists.txt.
 cmake_minimum_required(VERSION 3.25)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(shipsim_fuzz LANGUAGES CXX)
@@ -39,6 +39,10 @@ set(_fuzz_flags -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno
 
 # The parsers under test, instrumented for coverage; what each target links is pulled from these archives.
 add_library(fuzz_parsers STATIC
+  ${SHIPSIM_ROOT}/common/src/file.cpp
+  ${SHIPSIM_ROOT}/common/src/format.cpp
+  ${SHIPSIM_ROOT}/common/src/math.cpp
+  ${SHIPSIM_ROOT}/common/src/parse.cpp
   ${SHIPSIM_ROOT}/hydro/src/csv.cpp
   ${SHIPSIM_ROOT}/hydro/src/derivatives.cpp
   ${SHIPSIM_ROOT}/hydro/src/nasu_hull.cpp
@@ -56,7 +60,7 @@ add_library(fuzz_parsers STATIC
   ${SHIPSIM_ROOT}/scenes/src/scene.cpp
 )
 target_include_directories(fuzz_parsers PUBLIC
-  ${SHIPSIM_ROOT}/hydro/include ${SHIPSIM_ROOT}/assets/include ${SHIPSIM_ROOT}/engine/include
+  ${SHIPSIM_ROOT}/common/include ${SHIPSIM_ROOT}/hydro/include ${SHIPSIM_ROOT}/assets/include ${SHIPSIM_ROOT}/engine/include
   ${SHIPSIM_ROOT}/scenes/include)
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::ASSIMP)
 target_compile_options(fuzz_parsers PRIVATE ${_fuzz_flags} -fsanitize=fuzzer-no-link)
