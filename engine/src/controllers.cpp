@@ -27,13 +27,6 @@ std::optional<std::string> validate_pid(const PidConfig& pid, const std::string&
 
 }  // namespace
 
-double wrap_angle_rad(double angle_rad) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle_rad + std::numbers::pi, two_pi);
-  if (a <= 0.0) a += two_pi;
-  return a - std::numbers::pi;
-}
-
 std::optional<std::string> validate(const ControlConfig& config) {
   std::ostringstream msg;
   if (!(config.max_command_rad > 0.0 && config.max_command_rad <= std::numbers::pi / 2.0)) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/math.hpp"
+
 namespace engine {
 
 // What a controller sees at one control step. The engine fills every field; each controller reads what it
@@ -200,6 +202,6 @@ class LosTrackController final : public Controller {
 std::unique_ptr<Controller> make_controller(const ControlConfig& config);
 
 // Wraps an angle to (-pi, pi] (rad).
-double wrap_angle_rad(double angle_rad);
+using common::wrap_angle_rad;
 
 }  // namespace engine
