@@ -23,12 +23,7 @@ const fs::path kSource = SHIPSIM_SOURCE_DIR;
 
 fs::path scratch(const std::string& name) { return shipsim_test::scratch_dir("cli_io_" + name); }
 
-// Appending avoids GCC 12's false -Wrestrict on "literal" + string.
-std::string q(const fs::path& path) {
-  std::string quoted = "'";
-  quoted.append(path.string()).append("'");
-  return quoted;
-}
+std::string q(const fs::path& path) { return shipsim_test::quoted(path); }
 
 // "shipsim ARGUMENTS" with stderr merged, ended after 60 s (exit 124) if it blocks.
 CliRun shipsim(const std::string& arguments) {

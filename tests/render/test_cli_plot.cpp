@@ -25,16 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using render::Image;
 
-// Joins pieces into one string (appending avoids GCC 12's false -Wrestrict on "literal" + string).
-std::string join(std::initializer_list<std::string_view> pieces) {
-  std::string out;
-  for (const auto piece : pieces) out.append(piece);
-  return out;
-}
-
-std::string quoted(const fs::path& path) { return join({"'", path.string(), "'"}); }
-
 using shipsim_test::CliRun;
+using shipsim_test::join;
+using shipsim_test::quoted;
 
 // Runs "shipsim ARGUMENTS" with stderr merged (the tests check the error messages).
 CliRun run_shipsim(const std::string& arguments) { return shipsim_test::run_shipsim(arguments, true); }

@@ -28,29 +28,15 @@
 #include <vector>
 
 #include "test_support/cli.hpp"
+#include "test_support/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("shipsim_test_kill_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+fs::path scratch(const std::string& name) { return shipsim_test::scratch_dir("kill_" + name); }
+using shipsim_test::read_file;
+using shipsim_test::write_file;
 
 pid_t spawn_shipsim(const std::vector<std::string>& arguments, const fs::path& log) {
   std::fflush(stdout);  // else the child's freopen writes this process's buffered output a second time

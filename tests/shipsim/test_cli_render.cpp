@@ -17,16 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Joins pieces into one command line (appending avoids GCC 12's false -Wrestrict on "literal" + string).
-std::string join(std::initializer_list<std::string_view> pieces) {
-  std::string out;
-  for (const auto piece : pieces) out.append(piece);
-  return out;
-}
-
-std::string shell_quoted(const fs::path& path) { return join({"'", path.string(), "'"}); }
-
 using shipsim_test::CliRun;
+using shipsim_test::join;
+using shipsim_test::quoted;
 
 CliRun run_command(const std::string& command) { return shipsim_test::run_command(command, true); }
 
@@ -71,7 +64,7 @@ class CliRender : public ::testing::Test {
 TEST_F(CliRender, RunRenderWritesFramesMp4AndPoster) {
   const fs::path out = dir_ / "run";
   const CliRun run =
-      run_shipsim(join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(out),
+      run_shipsim(join({"run ", quoted(dir_ / "short.yaml"), " --out ", quoted(out),
                         " --render --size 160x90 --fps 10 --speedup 10 --camera top --quiet"}));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // Frames at t = 0, 1, ..., 40 s of simulated time: speed-up 10 at 10 fps is 1 simulated second per frame.
@@ -82,7 +75,7 @@ TEST_F(CliRender, RunRenderWritesFramesMp4AndPoster) {
   const CliRun probe =
       run_command(join({"ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                         "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 ",
-                        shell_quoted(render_dir / "render.mp4")}));
+                        quoted(render_dir / "render.mp4")}));
   ASSERT_EQ(probe.exit_code, 0) << probe.output;
   EXPECT_EQ(probe.output, "h264,160,90,yuv420p,41\n");
 }
@@ -90,12 +83,11 @@ TEST_F(CliRender, RunRenderWritesFramesMp4AndPoster) {
 TEST_F(CliRender, RenderOfARunFolderWithoutFfmpegStillWritesThePngs) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(
-      run_shipsim(join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(out), " --quiet"}))
-          .exit_code,
+      run_shipsim(join({"run ", quoted(dir_ / "short.yaml"), " --out ", quoted(out), " --quiet"})).exit_code,
       0);
   const fs::path video = dir_ / "video";
   const CliRun render =
-      run_shipsim(join({"render ", shell_quoted(out), " --out ", shell_quoted(video),
+      run_shipsim(join({"render ", quoted(out), " --out ", quoted(video),
                         " --size 64x36 --fps 1 --speedup 10 --ffmpeg /nonexistent/ffmpeg --quiet"}));
   EXPECT_EQ(render.exit_code, 3) << render.output;
   EXPECT_NE(render.output.find("no MP4"), std::string::npos) << render.output;
@@ -120,7 +112,7 @@ TEST_F(CliRender, ABendRendersWithTheWaterAsATint) {
                                        "outputs:\n  interval_s: 2\n";
   const fs::path out = dir_ / "bend_run";
   const CliRun run =
-      run_shipsim(join({"run ", shell_quoted(dir_ / "bend.yaml"), " --out ", shell_quoted(out),
+      run_shipsim(join({"run ", quoted(dir_ / "bend.yaml"), " --out ", quoted(out),
                         " --render --size 64x36 --fps 1 --speedup 10 --no-mp4 --camera chase"}));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(count_frames(out / "render"), 3);  // t = 0, 10, 20 s
@@ -128,14 +120,13 @@ TEST_F(CliRender, ABendRendersWithTheWaterAsATint) {
 }
 
 TEST_F(CliRender, BadArgumentsExit2NamingTheOption) {
-  const std::string run =
-      join({"run ", shell_quoted(dir_ / "short.yaml"), " --out ", shell_quoted(dir_ / "bad")});
+  const std::string run = join({"run ", quoted(dir_ / "short.yaml"), " --out ", quoted(dir_ / "bad")});
   struct Case {
     std::string arguments;
     std::string message;
   };
   const Case cases[] = {
-      {join({"render ", shell_quoted(dir_), " --out ", shell_quoted(dir_ / "bad")}), "not a run folder"},
+      {join({"render ", quoted(dir_), " --out ", quoted(dir_ / "bad")}), "not a run folder"},
       {join({run, " --render --size 161x90"}), "--size"},
       {join({run, " --render --camera sideways"}), "sideways"},
       {join({run, " --render --fps 0"}), "--fps"},

@@ -5,9 +5,22 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 namespace shipsim_test {
+
+// Joins pieces into one string (appending avoids GCC 12's false -Wrestrict on "literal" + string).
+inline std::string join(std::initializer_list<std::string_view> pieces) {
+  std::string out;
+  for (const auto piece : pieces) out.append(piece);
+  return out;
+}
+
+// A path in single quotes, for a shell command line (paths with a single quote are not supported).
+inline std::string quoted(const std::filesystem::path& path) { return join({"'", path.string(), "'"}); }
 
 struct CliRun {
   int exit_code = -1;  // -1 when it did not exit normally (a signal)
