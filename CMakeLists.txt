@@ -47,8 +47,9 @@ endif()
 # libFuzzer targets (clang only) in tests/fuzz; scripts/fuzz runs them.
 option(SHIPSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-# Dependency direction (see README): hydro <- assets <- engine <- scenes <- shipsim_core <- shipsim;
-# render <- shipsim_core.
+# Dependency direction (see README): common <- hydro <- assets <- engine <- scenes <- shipsim_core <- shipsim;
+# common <- render <- shipsim_core.
+add_subdirectory(common)
 add_subdirectory(hydro)
 add_subdirectory(assets)
 add_subdirectory(engine)

@@ -16,5 +16,5 @@ add_library(scenes STATIC
 )
 target_include_directories(scenes PUBLIC include)
 # yaml-cpp and nlohmann_json stay private: no public header of scenes names their types.
-target_link_libraries(scenes PUBLIC engine hydro Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(scenes PUBLIC common engine hydro Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 shipsim_warnings(scenes)

@@ -20,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "common/file.hpp"
+#include "common/format.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/kappa.hpp"
 #include "hydro/kappa_fleet.hpp"
@@ -112,36 +114,7 @@ const char* option_of(hydro::KappaInput input) {
   return "?";
 }
 
-std::string format(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
-
-// Writes text to path whole or not at all: a temporary file in the same folder, then rename.
-void write_whole(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  std::filesystem::path temp = target;
-  temp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (temporary file " + temp.string() + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temp, target, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error(path + ": cannot rename the temporary file into place: " + error.message());
-  }
-}
+std::string format(double value) { return common::format_g(value, 6); }
 
 int run_fleet(hydro::KappaMethod method, const Args& args, hydro::KatoShipType ship_type) {
   const std::string path = args.required_text("csv");
@@ -172,7 +145,7 @@ int run_fleet(hydro::KappaMethod method, const Args& args, hydro::KatoShipType s
     out << "mean_abs_rel_error=NA max_abs_rel_error=NA\n";
   }
   if (auto out_path = args.text("out")) {
-    write_whole(*out_path, out.str());
+    common::write_file_atomically(*out_path, out.str());
   } else {
     std::cout << out.str();
   }

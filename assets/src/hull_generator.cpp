@@ -7,17 +7,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/format.hpp"
+#include "common/math.hpp"
+
 namespace assets {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
-std::string fmt(double value) {
-  std::ostringstream out;
-  out << std::setprecision(4) << value;
-  return out.str();
-}
+std::string fmt(double value) { return common::format_g(value, 4); }
 
 // The calibrated deck coefficients (see hull_generator.hpp), or the reason they do not exist.
 struct DeckCoefficients {

@@ -13,17 +13,16 @@
 
 #include <Eigen/Geometry>
 
+#include "common/format.hpp"
+#include "common/math.hpp"
+
 namespace assets {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
-std::string format_m(double value_m) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(value_m < 10 ? 3 : 2) << value_m;
-  return out.str();
-}
+std::string format_m(double value_m) { return common::format_fixed(value_m, value_m < 10 ? 3 : 2); }
 
 // Quantised key of a position for welding with a tolerance.
 struct CellKey {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/math.hpp"
 #include "engine/benchmark_floor.hpp"
 #include "engine/canal_bodies.hpp"
 #include "engine/controllers.hpp"
@@ -103,8 +104,6 @@ const ScenarioConfig& validated(const ScenarioConfig& config) {
   }
   return config;
 }
-
-double wrap(double angle_rad) { return std::remainder(angle_rad, 2 * hydro::kPi); }
 
 // The body's kinematics in the manoeuvring axes (heading-rotated horizontal frame).
 struct Kinematics {
@@ -425,7 +424,8 @@ ForceModelOutput Simulation::Impl::evaluate(const Kinematics& k, double delta, b
 
   // The breakdown is built in place (no copy of it per substep).
   ForceModelOutput out{force_model.evaluate(motion, waterway, orders, force_memory), location,
-                       all_outputs ? wrap(k.heading_rad - location.axis_heading_rad) : 0.0, canal_depth_m};
+                       all_outputs ? common::wrap_angle_rad(k.heading_rad - location.axis_heading_rad) : 0.0,
+                       canal_depth_m};
 
   // The models' range notes, once per run.
   RunSummary& summary = result.summary;

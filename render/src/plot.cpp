@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/file.hpp"
+#include "common/format.hpp"
+#include "common/math.hpp"
 #include "text.hpp"
 
 namespace render {
@@ -18,7 +21,7 @@ namespace {
 using detail::Anchor;
 using Eigen::Vector2d;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 // ---- The display list -----------------------------------
@@ -92,9 +95,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 std::string tick_label(double v, double step) {
   const int decimals = step >= 1.0 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
+  return common::format_fixed(v, decimals);
 }
 
 // ---- Raster output --------------------------------------
@@ -586,22 +587,7 @@ std::string timeseries_svg(const std::vector<PlotRun>& runs, const TimeSeriesSet
 }
 
 void write_text_file(const std::string& text, const std::filesystem::path& path) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + temp.string() + " for writing");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
+  common::write_file_atomically(path, text);
 }
 
 }  // namespace render

@@ -11,6 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/math.hpp"
+#include "common/parse.hpp"
 #include "gl.hpp"
 #include "text.hpp"
 #include "water.hpp"
@@ -30,7 +32,7 @@ using Eigen::Matrix4d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 constexpr double kKnot_m_s = 1852.0 / 3600.0;
 constexpr double kLineLift_m = 0.05;  // lines on the water are drawn this far above z = 0 (earth z = -0.05)
 
@@ -317,12 +319,6 @@ std::string format(const char* fmt, double value) {
   return buffer;
 }
 
-double wrap_pi(double angle_rad) {
-  double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
 // The water seen in front of a mesh's points below the still-water plane (kMeshVertex's u_water_mode):
 // none, per vertex (the static meshes) or per fragment in one colour (the hull).
 enum class WaterTint { kNone = 0, kPerVertex = 1, kPerFragment = 2 };
@@ -374,19 +370,7 @@ Rgba lit_water(const Camera& cam, const Vector3d& q_E) {
 }  // namespace
 
 std::pair<int, int> parse_size(std::string_view text) {
-  const auto x = text.find('x');
-  int w = 0, h = 0;
-  bool ok = x != std::string_view::npos && x > 0 && x + 1 < text.size();
-  for (std::size_t i = 0; ok && i < text.size(); ++i) {
-    if (i == x) continue;
-    ok = text[i] >= '0' && text[i] <= '9' && (i < x ? w : h) < 100000;
-    if (ok) (i < x ? w : h) = (i < x ? w : h) * 10 + (text[i] - '0');
-  }
-  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192) {
-    throw std::invalid_argument("size '" + std::string(text) +
-                                "': expected WIDTHxHEIGHT in pixels, e.g. 1280x720 (16..8192)");
-  }
-  return {w, h};
+  return common::parse_size(text, {16, 16, 8192, 8192});
 }
 
 CameraKind parse_camera(std::string_view name) {
@@ -1342,7 +1326,7 @@ void Renderer::Impl::draw_hud(Image& image, const FrameState& frame) {
   std::vector<std::string> rows;
   rows.push_back("t " + format("%.1f s", frame.time_s));
   rows.push_back("speed " + format("%.2f kn", frame.speed_m_s / kKnot_m_s));
-  rows.push_back("heading " + format("%+.1f\u00b0", wrap_pi(frame.heading_rad) * 180.0 / kPi));
+  rows.push_back("heading " + format("%+.1f\u00b0", common::wrap_angle_rad(frame.heading_rad) * 180.0 / kPi));
   const double rudder_deg = frame.rudder_rad * 180.0 / kPi;
   rows.push_back("rudder " + (std::abs(rudder_deg) < 0.05 ? std::string("midships")
                                                           : format("%.1f\u00b0", std::abs(rudder_deg)) +

@@ -10,6 +10,9 @@
 #include <sstream>
 #include <tuple>
 
+#include "common/file.hpp"
+#include "common/format.hpp"
+
 namespace scenes {
 
 namespace {
@@ -83,13 +86,6 @@ NumberParse parse_double(const std::string& raw, double& value) {
   if (result.ec != std::errc() || result.ptr != end) return NumberParse::kNotANumber;
   if (!std::isfinite(value)) return NumberParse::kNotFinite;
   return NumberParse::kOk;
-}
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
 }
 
 // All "section.key" paths of a schema, for suggestions across sections.
@@ -210,7 +206,7 @@ class Validator {
         }
         if (static_cast<double>(node.size()) < spec.min) {
           error(at, path,
-                "expected at least " + format_number(spec.min) + " entries, got " +
+                "expected at least " + common::format_g(spec.min, 12) + " entries, got " +
                     std::to_string(node.size()));
         }
         for (std::size_t i = 0; i < node.size(); ++i) {
@@ -630,16 +626,20 @@ Document parse_document(const std::string& text, const std::string& source_name,
   return document;
 }
 
+std::string read_scene_text(const std::filesystem::path& path, const std::string& what) {
+  try {
+    return common::read_file(path, kMaxSceneFileBytes);
+  } catch (const common::FileError& error) {
+    const bool missing = error.kind() == common::FileError::Kind::kNotFound;
+    throw SceneError({{path.string(), 0, 0, "",
+                       missing ? "cannot read the " + what + " (does it exist?)" : error.reason()}});
+  }
+}
+
 Document load_document(const std::filesystem::path& path, const KeySpec& schema,
                        const std::vector<Override>& overrides, bool keep_going) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw SceneError({{path.string(), 0, 0, "", "cannot read the file (does it exist?)"}});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_document(text.str(), path.string(), path.parent_path(), schema, overrides, keep_going);
+  return parse_document(read_scene_text(path, "file"), path.string(), path.parent_path(), schema, overrides,
+                        keep_going);
 }
 
 std::string Document::resolved_text() const { return tree ? emit_yaml(tree->resolved) : std::string(); }

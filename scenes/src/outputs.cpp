@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <iterator>
 
+#include "common/file.hpp"
+#include "common/format.hpp"
 #include "scenes/sweep.hpp"
 #include "scenes/timeseries.hpp"
 
@@ -11,7 +13,6 @@ namespace scenes {
 
 std::string timeseries_csv(const TimeSeries& timeseries) {
   std::string text = csv_line(timeseries.columns) + "\n";
-  char buffer[64];
   for (const auto& row : timeseries.rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (!std::isfinite(row[i])) {
@@ -20,8 +21,8 @@ std::string timeseries_csv(const TimeSeries& timeseries) {
         if (i) text += ",";
         continue;
       }
-      std::snprintf(buffer, sizeof buffer, i ? ",%.10g" : "%.10g", row[i]);
-      text += buffer;
+      if (i) text += ",";
+      common::append_g(text, row[i], 10);
     }
     text += "\n";
   }
@@ -131,17 +132,14 @@ void write_run_outputs(const Scene& scene, const RunReport& report, const std::f
   for (const auto& file : scene.referenced_files) {
     const auto inputs = out_dir / "inputs";
     std::filesystem::create_directories(inputs);
-    const auto target = inputs / file.filename();
-    const auto temporary = std::filesystem::path(target.string() + ".partial");
-    std::filesystem::copy_file(file, temporary, std::filesystem::copy_options::overwrite_existing);
-    std::filesystem::rename(temporary, target);
+    common::copy_file_atomically(file, inputs / file.filename());
     renames.emplace_back(file, "inputs/" + file.filename().string());
   }
-  write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
+  common::write_file_atomically(out_dir / "scene.resolved.yaml", resolved_yaml(scene, renames));
   if (scene.write_timeseries)
-    write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
-  if (scene.write_events) write_file_atomically(out_dir / "events.json", events_json(report) + "\n");
-  write_file_atomically(out_dir / "summary.json", summary_json(report, scene) + "\n");
+    common::write_file_atomically(out_dir / "timeseries.csv", timeseries_csv(report.timeseries));
+  if (scene.write_events) common::write_file_atomically(out_dir / "events.json", events_json(report) + "\n");
+  common::write_file_atomically(out_dir / "summary.json", summary_json(report, scene) + "\n");
 }
 
 }  // namespace scenes

@@ -8,6 +8,7 @@
 
 #include "assets/hull_asset.hpp"
 #include "assets/hull_generator.hpp"
+#include "common/format.hpp"
 #include "document_tree.hpp"
 #include "hydro/csv.hpp"
 #include "hydro/units.hpp"
@@ -34,12 +35,7 @@ class Checks {
   std::vector<Diagnostic> diagnostics_;
 };
 
-std::string fmt(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string fmt(double value) { return common::format_g(value, 6); }
 
 // A choice key's value through its binding (scenes/binding.hpp): an unbound text is an error, never a
 // default.

@@ -6,9 +6,11 @@
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -17,6 +19,9 @@
 #include <sstream>
 #include <thread>
 
+#include "common/file.hpp"
+#include "common/format.hpp"
+#include "hydro/csv.hpp"
 #include "scenes/progress.hpp"
 #include "scenes/runner.hpp"
 #include "scenes/scene.hpp"
@@ -138,13 +143,6 @@ class Expression {
   std::size_t pos_ = 0;
 };
 
-std::string format_value(double value) {
-  // 10 significant digits remove the floating-point noise of from + i * step.
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
 bool parse_number_text(const std::string& text, double& value) {
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   return result.ec == std::errc() && result.ptr == text.data() + text.size() && std::isfinite(value);
@@ -156,12 +154,9 @@ Diagnostic at(const std::string& file, const YAML::Node& node, const std::string
   return {file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, key, message};
 }
 
+// A results.csv (common/file.hpp; the CSV inputs' cap).
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return common::read_file(path, hydro::kMaxCsvFileBytes);
 }
 
 }  // namespace
@@ -172,11 +167,7 @@ double evaluate_expression(const std::string& expression,
 }
 
 SweepSpec load_sweep(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError({{path.string(), 0, 0, "", "cannot read the sweep file (does it exist?)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), path.string(), path.parent_path());
+  return parse_sweep(read_scene_text(path, "sweep file"), path.string(), path.parent_path());
 }
 
 SweepSpec parse_sweep(const std::string& text, const std::string& source_name,
@@ -261,8 +252,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source_name,
           errors.push_back(at(source_name, values, key_path, "the range has more than 1e6 values"));
           continue;
         }
+        // 10 significant digits remove the floating-point noise of from + i * step.
         for (int i = 0; i < static_cast<int>(count); ++i)
-          axis.values.push_back(format_value(from + i * step));
+          axis.values.push_back(common::format_g(from + i * step, 10));
       } else {
         errors.push_back(at(source_name, values, key_path,
                             "expected a list [a, b, ...] or a range {from: a, to: b, step: s}"));
@@ -425,22 +417,6 @@ ResultsTable read_results(const std::filesystem::path& csv_path) {
   return table;
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " +
-                             ec.message());
-}
-
 namespace {
 
 std::string table_text(const std::vector<std::string>& header, std::vector<std::vector<std::string>> rows) {
@@ -486,7 +462,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     }
     for (const auto& row : existing.rows) done.insert(std::stoull(row[0]));
   } else {
-    write_file_atomically(results_path, csv_line(header) + "\n");
+    common::write_file_atomically(results_path, csv_line(header) + "\n");
   }
   {
     nlohmann::ordered_json manifest;
@@ -496,7 +472,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     for (const auto& axis : spec.axes) manifest["axes"][axis.key] = axis.values;
     manifest["total_cases"] = cases.size();
     manifest["shard"] = std::to_string(options.shard_index + 1) + "/" + std::to_string(options.shard_count);
-    write_file_atomically(out_dir / "sweep.json", manifest.dump(2) + "\n");
+    common::write_file_atomically(out_dir / "sweep.json", manifest.dump(2) + "\n");
   }
 
   std::vector<const SweepCase*> todo;
@@ -514,8 +490,10 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   }
 
   // Append-only results: one write(2) of a whole line per case, O_APPEND, so a kill leaves whole rows.
-  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND);
-  if (fd < 0) throw std::runtime_error("cannot append to " + results_path.string());
+  // Never through a link (results.csv is the regular file written above).
+  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    throw std::runtime_error("cannot append to " + results_path.string() + ": " + std::strerror(errno));
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> finished{0};
@@ -574,7 +552,8 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
         }
         const auto written = ::write(fd, line.data(), line.size());
         if (written != static_cast<ssize_t>(line.size())) {
-          write_error = "cannot append to " + results_path.string();
+          write_error = "cannot append to " + results_path.string() + ": " +
+                        (written < 0 ? std::string(std::strerror(errno)) : "a short write (disk full?)");
           stop = true;
           return;
         }
@@ -599,7 +578,7 @@ SweepStats run_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   // A complete shard: rewrite sorted by case, through a temporary file.
   if (!stop.load()) {
     const auto table = read_results(results_path);
-    write_file_atomically(results_path, table_text(table.header, table.rows));
+    common::write_file_atomically(results_path, table_text(table.header, table.rows));
   }
   stats.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return stats;
@@ -631,7 +610,7 @@ std::size_t merge_results(const std::vector<std::filesystem::path>& inputs,
   std::vector<std::vector<std::string>> sorted;
   for (auto& [index, row] : rows) sorted.push_back(row);
   std::filesystem::create_directories(out_dir);
-  write_file_atomically(out_dir / "results.csv", table_text(header, sorted));
+  common::write_file_atomically(out_dir / "results.csv", table_text(header, sorted));
   return sorted.size();
 }
 

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "common/format.hpp"
+#include "common/math.hpp"
 #include "engine/ship_model.hpp"
 #include "hydro/units.hpp"
 #include "scenes/timeseries.hpp"
@@ -11,12 +12,8 @@
 namespace scenes {
 namespace {
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+// A number as a scene override's text (12 significant digits).
+std::string number_text(double value) { return common::format_g(value, 12); }
 
 }  // namespace
 
@@ -42,7 +39,7 @@ std::vector<Override> trial_overrides(const Scene& scene, bool keep_canal, doubl
   add("initial.yaw_rate_deg_s", "0");
   add("initial.rudder_deg", "0");
   add("run.engine", "bullet");
-  add("run.duration_s", number_text(duration_s));
+  add("run.duration_s", common::format_g(duration_s, 12));
   add("run.stop.at_limit_line", "false");
   add("run.stop.max_yaw_rate_deg_s", "0");
   add("run.stop.max_distance_m", "0");
@@ -62,10 +59,7 @@ std::vector<double> unwrap_heading_deg(const std::vector<double>& heading_deg) {
     if (k == 0) {
       unwrapped = heading_deg[0];
     } else {
-      double step = heading_deg[k] - heading_deg[k - 1];
-      while (step > 180) step -= 360;
-      while (step < -180) step += 360;
-      unwrapped += step;
+      unwrapped += common::wrap_angle_deg(heading_deg[k] - heading_deg[k - 1]);
     }
     out.push_back(unwrapped);
   }

@@ -5,5 +5,5 @@ add_library(shipsim_core STATIC
   src/run_folder.cpp
 )
 target_include_directories(shipsim_core PUBLIC include)
-target_link_libraries(shipsim_core PUBLIC scenes render PRIVATE assets hydro nlohmann_json::nlohmann_json)
+target_link_libraries(shipsim_core PUBLIC scenes render PRIVATE assets common hydro nlohmann_json::nlohmann_json)
 shipsim_warnings(shipsim_core)

@@ -1,13 +1,13 @@
 #pragma once
 // Helpers of the scenes tests: paths, running the shipsim executable, scratch folders.
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "test_support/cli.hpp"
+#include "test_support/files.hpp"
 
 namespace scenes_test {
 
@@ -23,36 +23,14 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir;
 }
 
-inline std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using shipsim_test::read_file;
+using shipsim_test::write_file;
 
-inline void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout
-};
+using CommandResult = shipsim_test::CliRun;
 
 // Runs "shipsim ARGS" (stderr discarded unless keep_stderr) and returns its exit code and stdout.
 inline CommandResult shipsim(const std::string& arguments, bool keep_stderr = false) {
-  const std::string command =
-      std::string("\"") + SHIPSIM_EXE + "\" " + arguments + (keep_stderr ? " 2>&1" : " 2>/dev/null");
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return shipsim_test::run_shipsim(arguments, keep_stderr);
 }
 
 }  // namespace scenes_test
