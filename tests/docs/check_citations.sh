@@ -18,7 +18,7 @@ cd "$root" || exit 2
 
 # Documents another change generates into the tree; until they land a citation of them is allowed to be
 # missing (once a file exists it is checked like any other). Remove an entry when its file is committed.
-pending=(docs/timeseries.md)
+pending=()
 
 # GitHub anchors of a Markdown file's headings, one per line.
 anchors_of() {
