@@ -133,15 +133,13 @@ int check_file(const Args& args) {
     options.max_triangles = static_cast<std::size_t>(*limit);
 
   const double length_m = args.required_positive("L"), breadth_m = args.required_positive("B");
-  const assets::StatedParticulars stated{length_m,
-                                         breadth_m,
-                                         draft_m,
-                                         args.positive("Cb").value_or(0.0),
-                                         args.positive("Cw").value_or(0.0),
-                                         args.positive("Cm").value_or(0.0)};
+  const double depth_m = args.positive("D").value_or(0.0);
+  const assets::StatedParticulars stated{
+      {length_m, breadth_m, draft_m, depth_m, args.positive("Cb").value_or(0.0),
+       args.positive("Cw").value_or(0.0), args.positive("Cm").value_or(0.0)}};
   assets::HullAsset asset;
   try {
-    asset = assets::load_hull_asset(path, options, stated, args.positive("D").value_or(0.0));
+    asset = assets::load_hull_asset(path, options, stated, depth_m);
   } catch (const assets::MeshFileError& e) {
     throw UsageError(e.what());
   }

@@ -181,11 +181,12 @@ FormCoefficients form_coefficients(const Hydrostatics& h, double length_m, doubl
 std::vector<std::string> compare_hydrostatics(const Hydrostatics& h, const StatedParticulars& stated,
                                               double tolerance) {
   std::vector<std::string> warnings;
-  if (stated.length_m <= 0 || stated.breadth_m <= 0 || stated.draft_m <= 0) {
+  if (stated.ship.length_m <= 0 || stated.ship.beam_m <= 0 || stated.ship.draft_m <= 0) {
     warnings.push_back("compare_hydrostatics: L, B and d must be stated (> 0) to compare");
     return warnings;
   }
-  const FormCoefficients c = form_coefficients(h, stated.length_m, stated.breadth_m, stated.draft_m);
+  const FormCoefficients c =
+      form_coefficients(h, stated.ship.length_m, stated.ship.beam_m, stated.ship.draft_m);
   const auto check = [&](double mesh_value, double stated_value, const char* name) {
     if (stated_value <= 0) return;
     const double relative = (mesh_value - stated_value) / stated_value;
@@ -196,12 +197,12 @@ std::vector<std::string> compare_hydrostatics(const Hydrostatics& h, const State
       warnings.push_back(msg.str());
     }
   };
-  check(h.draft_m, stated.draft_m, "draft d (m)");
-  check(c.block, stated.block_coefficient, "C_b");
-  check(c.waterplane, stated.waterplane_coefficient, "C_w");
-  check(c.midship, stated.midship_coefficient, "C_m");
+  check(h.draft_m, stated.ship.draft_m, "draft d (m)");
+  check(c.block, stated.ship.block_coefficient, "C_b");
+  check(c.waterplane, stated.ship.waterplane_coefficient, "C_w");
+  check(c.midship, stated.ship.midship_coefficient, "C_m");
   check(h.kb_m, stated.kb_m, "KB (m)");
-  if (stated.lcb_stated && std::abs(h.lcb_m - stated.lcb_m) > tolerance * stated.length_m) {
+  if (stated.lcb_stated && std::abs(h.lcb_m - stated.lcb_m) > tolerance * stated.ship.length_m) {
     std::ostringstream msg;
     msg << "LCB from the mesh " << std::setprecision(4) << h.lcb_m << " m differs from the stated "
         << stated.lcb_m << " m by more than " << 100 * tolerance << " % of L";

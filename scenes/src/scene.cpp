@@ -121,12 +121,7 @@ void convert_hull(Scene& scene, Checks& checks) {
   const auto file = d.file("ship.hull.mesh_file");
   scene.referenced_files.push_back(file);
   assets::StatedParticulars stated;
-  stated.length_m = ship.L_m;
-  stated.breadth_m = ship.B_m;
-  stated.draft_m = ship.d_m;
-  stated.block_coefficient = ship.Cb;
-  stated.waterplane_coefficient = ship.Cw;
-  stated.midship_coefficient = ship.Cm;
+  stated.ship = ship.particulars();
   try {
     const assets::HullAsset asset = assets::load_hull_asset(file, options, stated, ship.D_m);
     for (const auto& warning : asset.warnings) {

@@ -75,9 +75,9 @@ TEST(Hydrostatics, TriangularPrismMatchesClosedForms) {
 TEST(Hydrostatics, ComparisonWarnsOnlyBeyondTolerance) {
   const double L = 100, B = 20, D = 8, d = 5;
   const auto h = assets::compute_hydrostatics(barge(L, B, D, d));
-  assets::StatedParticulars stated{L, B, d, 1.0, 1.0, 1.0, d / 2, 0.0, true};
+  assets::StatedParticulars stated{{L, B, d, D, 1.0, 1.0, 1.0}, d / 2, 0.0, true};
   EXPECT_TRUE(assets::compare_hydrostatics(h, stated).empty());
-  stated.block_coefficient = 0.8;  // the barge's 1.0 is 25 % above
+  stated.ship.block_coefficient = 0.8;  // the barge's 1.0 is 25 % above
   const auto warnings = assets::compare_hydrostatics(h, stated);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("C_b"), std::string::npos) << warnings[0];

@@ -327,13 +327,12 @@ TEST(MeshIo, HullAssetLoadChecksEverythingAgainstTheStatedParticulars) {
   const auto p = assets::preset_particulars("tanker");
   assets::ImportOptions options;
   options.frame = assets::AssetFrame::gltf();
-  assets::StatedParticulars stated{
-      p.length_pp_m,        p.breadth_m, p.draft_m, p.block_coefficient, p.waterplane_coefficient,
-      p.midship_coefficient};
+  assets::StatedParticulars stated{{p.length_pp_m, p.breadth_m, p.draft_m, p.depth_m, p.block_coefficient,
+                                    p.waterplane_coefficient, p.midship_coefficient}};
   const auto good = assets::load_hull_asset(tanker, options, stated, p.depth_m);
   EXPECT_TRUE(good.warnings.empty()) << good.warnings.front();
   ASSERT_TRUE(good.hydrostatics.has_value());
-  stated.block_coefficient = 0.75;  // the scene says 0.75, the mesh has 0.82
+  stated.ship.block_coefficient = 0.75;  // the scene says 0.75, the mesh has 0.82
   const auto bad = assets::load_hull_asset(tanker, options, stated, p.depth_m);
   ASSERT_EQ(bad.warnings.size(), 1u);
   EXPECT_NE(bad.warnings[0].find("C_b from the mesh 0.8198"), std::string::npos) << bad.warnings[0];

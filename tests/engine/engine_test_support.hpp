@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/config.hpp"
-#include "engine/recorder.hpp"
+#include "engine/run_result.hpp"
 #include "engine/simulation.hpp"
 #include "hydro/reference_integrator.hpp"
 #include "hydro/units.hpp"

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "assets/mesh.hpp"
+#include "hydro/particulars.hpp"
 
 namespace assets {
 
@@ -51,14 +52,10 @@ struct FormCoefficients {
 };
 FormCoefficients form_coefficients(const Hydrostatics& h, double length_m, double breadth_m, double draft_m);
 
-// The particulars a scene states for a hull (any coefficient <= 0 is not checked).
+// The particulars a scene states for a hull: the ship's (length, beam, draft and the coefficients; any
+// coefficient <= 0 is not checked, the depth is not read here) and the centre of buoyancy.
 struct StatedParticulars {
-  double length_m = 0;
-  double breadth_m = 0;
-  double draft_m = 0;
-  double block_coefficient = 0;
-  double waterplane_coefficient = 0;
-  double midship_coefficient = 0;
+  hydro::ShipParticulars ship;
   double kb_m = 0;   // 0: not stated
   double lcb_m = 0;  // checked only when lcb_stated
   bool lcb_stated = false;

@@ -27,7 +27,7 @@
 #include <memory>
 
 #include "engine/config.hpp"
-#include "engine/recorder.hpp"
+#include "engine/run_result.hpp"
 #include "engine/ship_model.hpp"
 
 namespace engine {

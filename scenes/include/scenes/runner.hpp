@@ -11,13 +11,13 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/recorder.hpp"
+#include "engine/run_result.hpp"
 #include "scenes/scene.hpp"
 #include "scenes/timeseries.hpp"
 
 namespace scenes {
 
-// The shared vocabularies (hydro/stop_reason.hpp, engine/recorder.hpp) the run report uses.
+// The shared vocabularies (hydro/stop_reason.hpp, engine/run_result.hpp) the run report uses.
 using engine::EventKind;
 using engine::StopReason;
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/recorder.hpp"
+#include "engine/run_result.hpp"
 #include "hydro/reference_integrator.hpp"
 
 namespace scenes {

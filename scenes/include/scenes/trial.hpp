@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "engine/config.hpp"
-#include "engine/recorder.hpp"
+#include "engine/run_result.hpp"
 #include "hydro/surge.hpp"
 #include "scenes/document.hpp"
 #include "scenes/runner.hpp"
