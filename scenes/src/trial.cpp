@@ -7,6 +7,7 @@
 #include "common/math.hpp"
 #include "engine/ship_model.hpp"
 #include "hydro/units.hpp"
+#include "scenes/binding.hpp"
 #include "scenes/timeseries.hpp"
 
 namespace scenes {
@@ -323,8 +324,13 @@ StoppingTrial run_stopping_trial(const std::filesystem::path& file, const Scene&
   const double V = scene.config.initial.speed_m_s;
   StoppingTrial trial;
   trial.propulsion = ship.propulsion;
-  // The engine's own surge parameters (mass, added mass, resistance, thrust) of this ship at this speed.
-  trial.surge = engine::ShipModel(ship, scene.config.environment, V).surge();
+  // The engine's own surge parameters (mass, added mass, resistance, thrust) of this ship at this speed; its
+  // checks name engine fields, the user wrote scene keys.
+  try {
+    trial.surge = engine::ShipModel(ship, scene.config.environment, V).surge();
+  } catch (const engine::ConfigError& error) {
+    throw engine::ConfigError(scene_key_message(error.what()));
+  }
   const hydro::SurgeParameters& sp = trial.surge;
   // Long enough for any ship the schema admits: the 1-DOF reference stop time, doubled, plus a margin.
   trial.reference_1dof = hydro::crash_stop_reference(sp, V, 0.05, 1e6);
