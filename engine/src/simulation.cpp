@@ -18,8 +18,6 @@
 #include "engine/controllers.hpp"
 #include "engine/hull_shape.hpp"
 #include "engine/rudder.hpp"
-#include "hydro/squat.hpp"
-#include "hydro/wall_effect.hpp"
 
 namespace engine {
 
