@@ -121,14 +121,16 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
     require_positive("ship.hydro.derivatives.m_minus_Yvdot", prime_.m_minus_Yvdot);
     require_positive("ship.hydro.derivatives.Iz_minus_Nrdot", prime_.Iz_minus_Nrdot);
   }
-  derivatives_ = hydro::dimensionalise(prime_, rho, L, U);
-  const double yaw_inertia_model_kg_m2 = derivatives_.Iz_minus_Nrdot_kg_m2;
+  // The dimensional derivatives, the rudder force per rad and the surge parameters go into the force model
+  // (and are read back from it: ShipModel::derivatives(), rudder_force_N_per_rad(), surge()).
+  hydro::DimensionalDerivatives derivatives = hydro::dimensionalise(prime_, rho, L, U);
+  double rudder_force_N_per_rad = 0;
+  const double yaw_inertia_model_kg_m2 = derivatives.Iz_minus_Nrdot_kg_m2;
 
   if (c.hydro.kind == HydroModelKind::kLinearDerivatives) {
     const hydro::NomotoIndices indices = hydro::dimensional_indices(hydro::nomoto_indices(prime_), L, U);
     nomoto_K_per_s_ = indices.K;
     nomoto_T_s_ = indices.T;
-    rudder_force_N_per_rad_ = derivatives_.Y_delta_N_per_rad;
     body_inertia_kg_m2_.z() = yaw_inertia_model_kg_m2;
   } else {
     // Nomoto mode: K and T from the chosen source.
@@ -167,21 +169,21 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
     // Equivalent yaw derivatives with the yaw inertia incl. added inertia from Motora's kappa_z.
     const double yaw_inertia_kg_m2 = mass_kg_ * std::pow(c.hydro.motora_yaw_gyradius_over_L * L, 2);
     body_inertia_kg_m2_.z() = yaw_inertia_kg_m2;
-    derivatives_.Iz_minus_Nrdot_kg_m2 = yaw_inertia_kg_m2;
-    derivatives_.N_v_N_s = 0;
-    derivatives_.N_r_N_m_s = -yaw_inertia_kg_m2 / nomoto_T_s_;
-    derivatives_.N_delta_N_m_per_rad = yaw_inertia_kg_m2 * nomoto_K_per_s_ / nomoto_T_s_;
+    derivatives.Iz_minus_Nrdot_kg_m2 = yaw_inertia_kg_m2;
+    derivatives.N_v_N_s = 0;
+    derivatives.N_r_N_m_s = -yaw_inertia_kg_m2 / nomoto_T_s_;
+    derivatives.N_delta_N_m_per_rad = yaw_inertia_kg_m2 * nomoto_K_per_s_ / nomoto_T_s_;
     // Sway: the pivot relation, relaxing with the sway damping time of the derivative set.
-    nomoto_sway_time_s_ = std::abs(derivatives_.m_minus_Yvdot_kg / derivatives_.Y_v_N_s_per_m);
-    rudder_force_N_per_rad_ =
-        -0.5 * rho * rudder_area_m2_ * U * U * c.hydro.motora_normal_force_slope_per_rad;
+    nomoto_sway_time_s_ = std::abs(derivatives.m_minus_Yvdot_kg / derivatives.Y_v_N_s_per_m);
+    rudder_force_N_per_rad = -0.5 * rho * rudder_area_m2_ * U * U * c.hydro.motora_normal_force_slope_per_rad;
   }
 
   // Surge: resistance and propeller, self-propelled at U.
+  hydro::SurgeParameters surge;
   try {
     const PropulsionConfig& pc = c.propulsion;
-    surge_ = hydro::surge_parameters(mass_kg_, rho, L, d, U, pc.surge_added_mass_prime, pc.resistance_prime,
-                                     pc.astern_thrust_ratio, pc.reversal_time_s);
+    surge = hydro::surge_parameters(mass_kg_, rho, L, d, U, pc.surge_added_mass_prime, pc.resistance_prime,
+                                    pc.astern_thrust_ratio, pc.reversal_time_s);
   } catch (const std::invalid_argument& error) {
     throw ConfigError(std::string("ship.propulsion.") + error.what());
   }
@@ -219,15 +221,15 @@ ShipModel::ShipModel(const ShipConfig& ship, const EnvironmentConfig& environmen
   parts.mass_kg = mass_kg_;
   parts.density_kg_m3 = rho;
   if (c.hydro.kind == HydroModelKind::kLinearDerivatives) {
-    parts.manoeuvring = std::make_unique<hydro::LinearDerivativeModel>(derivatives_, c.hydro.surge, surge_);
+    parts.manoeuvring = std::make_unique<hydro::LinearDerivativeModel>(derivatives, c.hydro.surge, surge);
   } else {
     hydro::NomotoParameters nomoto;
     nomoto.K_per_s = nomoto_K_per_s_;
     nomoto.T_s = nomoto_T_s_;
     nomoto.pivot_point_m = pivot_point_m_;
     nomoto.sway_time_s = nomoto_sway_time_s_;
-    nomoto.rudder_force_N_per_rad = rudder_force_N_per_rad_;
-    parts.manoeuvring = std::make_unique<hydro::NomotoModel>(nomoto, derivatives_, c.hydro.surge, surge_);
+    nomoto.rudder_force_N_per_rad = rudder_force_N_per_rad;
+    parts.manoeuvring = std::make_unique<hydro::NomotoModel>(nomoto, derivatives, c.hydro.surge, surge);
   }
   if (c.hydro.wall_effect) {
     hydro::WallEffectSettings wall;

@@ -45,7 +45,9 @@ class ShipModel {
   const hydro::PrimeDerivatives& prime_derivatives() const { return prime_; }
   // The derivatives dimensionalised at speed_m_s(). In Nomoto mode the yaw entries are the equivalent ones
   // (N_r = -I/T, N_delta = I K/T, N_v = 0) so that counter-rudder controllers work in both modes.
-  const hydro::DimensionalDerivatives& derivatives() const { return derivatives_; }
+  const hydro::DimensionalDerivatives& derivatives() const {
+    return force_model_->manoeuvring().derivatives();
+  }
   double nomoto_K_per_s() const { return nomoto_K_per_s_; }  // K (1/s): given, derived, or from Motora
   double nomoto_T_s() const { return nomoto_T_s_; }          // T (s)
   double pivot_point_m() const { return pivot_point_m_; }    // l_p forward of G (m), Nomoto mode
@@ -58,7 +60,7 @@ class ShipModel {
   // model, used by kPropulsion. With kPropulsion the sway-yaw forces are evaluated at the current surge
   // speed: the linear damping terms scale with u / U and the rudder and wall forces with (u / U)^2 (the prime
   // system), u clamped at 0 (the linear model says nothing of a ship going astern).
-  const hydro::SurgeParameters& surge() const { return surge_; }
+  const hydro::SurgeParameters& surge() const { return force_model_->manoeuvring().surge(); }
 
   // ---- Rudder ----
   double rudder_area_m2() const { return rudder_area_m2_; }
@@ -66,7 +68,7 @@ class ShipModel {
   const Eigen::Vector3d& p_GR_B_m() const { return p_GR_B_m_; }
   // Rudder side force per rad (N/rad, starboard +): the model's Y_delta (negative: delta > 0 pushes the stern
   // to port). In Nomoto mode -0.5 rho A_R U^2 C_n/delta (Motora's slope).
-  double rudder_force_N_per_rad() const { return rudder_force_N_per_rad_; }
+  double rudder_force_N_per_rad() const { return force_model_->manoeuvring().rudder_force_N_per_rad(); }
   // Where the hull's lateral force acts: body z below G (m) (at hull_force_height_above_keel_over_d d).
   double hull_force_z_B_m() const { return hull_force_z_B_m_; }
 
@@ -105,12 +107,10 @@ class ShipModel {
   double displacement_m3_ = 0, mass_kg_ = 0;
   Eigen::Vector3d body_inertia_kg_m2_ = Eigen::Vector3d::Zero();
   hydro::PrimeDerivatives prime_;
-  hydro::DimensionalDerivatives derivatives_;
   double nomoto_K_per_s_ = 0, nomoto_T_s_ = 0, pivot_point_m_ = 0, nomoto_sway_time_s_ = 0;
-  hydro::SurgeParameters surge_;
   double rudder_area_m2_ = 0;
   Eigen::Vector3d p_GR_B_m_ = Eigen::Vector3d::Zero();
-  double rudder_force_N_per_rad_ = 0, hull_force_z_B_m_ = 0;
+  double hull_force_z_B_m_ = 0;
   hydro::RollModel roll_;
   double roll_gyradius_m_ = 0;
   double waterplane_area_m2_ = 0, longitudinal_gm_m_ = 0;
