@@ -22,3 +22,6 @@ target_include_directories(engine PUBLIC include)
 target_link_libraries(engine PUBLIC common hydro assets Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 target_link_libraries(engine PRIVATE HACD-float64)  # Bullet's HACD (libbullet-extras), hull_shape.cpp
 shipsim_warnings(engine)
+# clearance.cpp's packed loops give the bits of its plain reference loop (ClearanceProbe::measure_reference)
+# only if neither is contracted into fused multiply-adds (possible where -march enables FMA).
+set_source_files_properties(src/clearance.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

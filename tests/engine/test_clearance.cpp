@@ -4,7 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <random>
+#include <utility>
+#include <vector>
 
 #include "engine/canal.hpp"
 #include "engine/clearance.hpp"
@@ -161,6 +168,93 @@ TEST(Clearance, AContactNeverComesWithAPositiveClearanceAndTheFlareTouchesFirst)
   const engine::RunSummary& summary = result.summary;
   EXPECT_LE(summary.min_starboard_clearance_m, 0.0);
   EXPECT_LT(summary.min_starboard_where.hull_point_B_m.z(), 10 - 12);
+}
+
+// measure() packs the points' coordinates, leaves out planes and points that cannot change the result and
+// computes stations only where they are reported; measure_reference() is the plain loop over points. Their
+// results must be the same bits, over poses in and beside the banks, upright (ties between points) and
+// heeled, in uniform, sloped, platform, varying and curved canals.
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+::testing::AssertionResult same_surface(const engine::SurfaceClearance& a,
+                                        const engine::SurfaceClearance& b) {
+  const double fa[] = {a.distance_m,        a.hull_point_B_m.x(), a.hull_point_B_m.y(), a.hull_point_B_m.z(),
+                       a.surface_station_m, a.surface_offset_m,   a.surface_z_m};
+  const double fb[] = {b.distance_m,        b.hull_point_B_m.x(), b.hull_point_B_m.y(), b.hull_point_B_m.z(),
+                       b.surface_station_m, b.surface_offset_m,   b.surface_z_m};
+  for (int k = 0; k < 7; ++k) {
+    if (!same_bits(fa[k], fb[k]))
+      return ::testing::AssertionFailure()
+             << "field " << k << ": " << std::setprecision(17) << fa[k] << " vs " << fb[k];
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Clearance, PackedMeasurementGivesTheReferencesBits) {
+  engine::ShipConfig ship;
+  ship.L_m = 200, ship.B_m = 32, ship.d_m = 12, ship.D_m = 20, ship.KG_m = 10, ship.GM_m = 1.5;
+  ship.Cb = 0.65, ship.Cw = 0.78, ship.Cm = 0.98;
+  ship.bow_flare_deg = 20;
+  const engine::ShipModel model(ship, {}, 4.0);
+
+  std::vector<std::pair<const char*, engine::CanalConfig>> canals;
+  engine::CanalConfig walls;
+  walls.width_m = 120, walls.depth_m = 20, walls.length_m = 3000;
+  canals.emplace_back("vertical walls", walls);
+  engine::CanalConfig berm = walls;
+  berm.bank_slope = 2, berm.berm_depth_m = 6, berm.berm_width_m = 15, berm.width_m = 160;
+  canals.emplace_back("slopes with a berm", berm);
+  engine::CanalConfig platform = walls;
+  platform.stations.push_back({0.0, hydro::CrossSection{20, hydro::platform_bank(70, 3, 8, 12, 0, 20, 4),
+                                                        hydro::vertical_bank(55, 20, 3)}});
+  canals.emplace_back("platform and quay", platform);
+  engine::CanalConfig varying = walls;
+  varying.stations.push_back(
+      {500.0, hydro::CrossSection{20, hydro::vertical_bank(60, 20, 5), hydro::sloped_bank(50, 2, 20, 5)}});
+  varying.stations.push_back(
+      {2500.0, hydro::CrossSection{16, hydro::sloped_bank(45, 3, 16, 5), hydro::vertical_bank(70, 16, 5)}});
+  canals.emplace_back("varying section", varying);
+  engine::CanalConfig bend = walls;
+  bend.length_m = 0;
+  bend.segments.push_back(engine::CanalSegment::straight(800));
+  bend.segments.push_back(engine::CanalSegment::arc(900, 0.6));
+  bend.segments.push_back(engine::CanalSegment::straight(800));
+  canals.emplace_back("bend", bend);
+
+  std::mt19937_64 random(20261218);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const auto& [name, config] : canals) {
+    const engine::CanalGeometry canal(config);
+    const engine::ClearanceProbe probe(canal, model.hull_points_B_m(), 0.02, ship.KG_m);
+    std::size_t hint = 0, reference_hint = 0;
+    for (int pose = 0; pose < 600; ++pose) {
+      // Every third pose upright and square to the axis (points tie), the rest heeled, trimmed and yawed;
+      // G from the axis out to 12 m into either bank and from afloat down to 2 m into the bed.
+      const bool square = pose % 3 == 0;
+      const double station = 300 + 2000 * (0.5 + 0.5 * unit(random));
+      const engine::CanalLocation axis = canal.locate(canal.axis_point_m(station), hint);
+      const double roll = square ? 0.0 : 0.08 * unit(random), pitch = square ? 0.0 : 0.02 * unit(random);
+      const double yaw = square ? 0.0 : (pose % 2 ? 0.05 : 0.6) * unit(random);
+      const double offset = (pose % 5 == 0 ? 58.0 : 50.0) * unit(random);
+      const double z = ship.d_m - ship.KG_m + (pose % 7 == 0 ? 9.0 : 1.0) * (0.5 + 0.5 * unit(random));
+      const double psi = axis.axis_heading_rad + yaw;
+      const Eigen::Vector2d xy =
+          canal.axis_point_m(station) +
+          offset * Eigen::Vector2d(-std::sin(axis.axis_heading_rad), std::cos(axis.axis_heading_rad));
+      Eigen::Matrix3d R = (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                              .toRotationMatrix();
+      const Eigen::Vector3d g(xy.x(), xy.y(), z);
+      const engine::CanalLocation at = canal.locate(xy, hint);
+      const engine::ClearanceProbe::Surfaces which{pose % 4 != 1, pose % 4 != 2, pose % 4 != 3};
+      const engine::ShipClearance packed = probe.measure(g, R, at, hint, which);
+      const engine::ShipClearance reference = probe.measure_reference(g, R, at, reference_hint, which);
+      EXPECT_TRUE(same_surface(packed.port, reference.port)) << name << ", pose " << pose << ": port";
+      EXPECT_TRUE(same_surface(packed.starboard, reference.starboard))
+          << name << ", pose " << pose << ": starboard";
+      EXPECT_TRUE(same_surface(packed.bed, reference.bed)) << name << ", pose " << pose << ": bed";
+    }
+  }
 }
 
 }  // namespace

@@ -60,6 +60,12 @@ class ClearanceProbe {
   ShipClearance measure(const Eigen::Vector3d& g_m, const Eigen::Matrix3d& R, const CanalLocation& g_location,
                         std::size_t& hint, const Surfaces& which = kAllSurfaces) const;
 
+  // The same measurement done point by point in the plainest way (the test oracle of measure(), which packs
+  // the points' coordinates, skips work that cannot change the result and must give the same bits).
+  ShipClearance measure_reference(const Eigen::Vector3d& g_m, const Eigen::Matrix3d& R,
+                                  const CanalLocation& g_location, std::size_t& hint,
+                                  const Surfaces& which = kAllSurfaces) const;
+
   // Lower bounds (m) of measure()'s port, starboard and bed clearances for the same pose, from the hull's
   // bounding box (a few dozen flops); -infinity where no bound is known (a bend, a varying section). A step
   // whose bounds exceed the run's minima cannot set a new minimum: the engine measures it only if recorded.
@@ -83,8 +89,18 @@ class ClearanceProbe {
   double bank_distance(const Bank& bank, BankSide side, double station_m, const Eigen::Vector2d& p,
                        Eigen::Vector2d& nearest) const;
 
+  // A straight segment's frame about G (clearance.cpp): a point's station, offset and z from its body
+  // coordinates.
+  struct AxisFrame;
+  // One bank's clearance from the points' coordinates in the scratch arrays (measure()). frame: where the
+  // stations were not computed (null: station_m_ holds them).
+  void measure_bank(int side_index, const Bank& bank, double s_g, const AxisFrame* frame,
+                    SurfaceClearance& result) const;
+  double station_of(const AxisFrame* frame, std::size_t i) const;
+
   const CanalGeometry* canal_;
   std::vector<Eigen::Vector3d> points_B_m_;
+  std::vector<double> x_B_m_, y_B_m_, z_B_m_;  // points_B_m_ as three arrays (measure()'s packed loops)
   double margin_m_;
   double keel_z_B_m_;
   double reach_m_ = 0;  // the largest horizontal distance of a hull point from G (m)
@@ -93,11 +109,10 @@ class ClearanceProbe {
   bool affine_at(const CanalLocation& g_location) const;
   bool uniform_ = true;
   std::array<Bank, 2> banks_;  // port, starboard (a uniform section's)
-  // Scratch per point: station, offset, z (m).
-  mutable std::vector<Eigen::Vector3d> at_;
-  mutable std::vector<Eigen::Vector2d> section_;  // (w, z) of one side
-  mutable std::vector<double> lower_bound_;
-  mutable std::vector<double> section_w_, section_z_;  // section_ as two arrays (the bounds' loop)
+  // Scratch per point: station, offset from the axis, z (m); a lower bound of its distance to one bank (or
+  // its gap over a varying bed); (w, z) as points (a corner inside the silhouette).
+  mutable std::vector<double> station_m_, offset_m_, z_m_, lower_bound_;
+  mutable std::vector<Eigen::Vector2d> section_;
 };
 
 }  // namespace engine
