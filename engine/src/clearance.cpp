@@ -69,28 +69,38 @@ std::size_t first_minimum(std::size_t n, const Value& value) {
   std::size_t i = 0, best_i = n;
   double best = kInf;
 #if defined(__SSE2__)
-  if (n >= 2) {
-    __m128d lane_best = _mm_set1_pd(kInf), lane_index = _mm_set1_pd(-1.0), index = _mm_set_pd(1.0, 0.0);
-    const __m128d two = _mm_set1_pd(2.0);
-    for (; i + 2 <= n; i += 2) {
-      const __m128d x = value.packet(i);
-      const __m128d smaller = _mm_cmplt_pd(x, lane_best);
-      lane_best = _mm_min_pd(x, lane_best);  // x < best ? x : best
-      lane_index = _mm_or_pd(_mm_and_pd(smaller, index), _mm_andnot_pd(smaller, lane_index));
-      index = _mm_add_pd(index, two);
+  // Four packets a step: eight lanes, each its own chain (lane l sees the indices = l mod 8, in order).
+  constexpr int kPackets = 4;
+  if (n >= 2 * kPackets) {
+    __m128d lane_best[kPackets], lane_index[kPackets], index[kPackets];
+    for (int p = 0; p < kPackets; ++p) {
+      lane_best[p] = _mm_set1_pd(kInf), lane_index[p] = _mm_set1_pd(-1.0);
+      index[p] = _mm_set_pd(2.0 * p + 1, 2.0 * p);
     }
-    double lane_value[2], lane_at[2];
-    _mm_storeu_pd(lane_value, lane_best);
-    _mm_storeu_pd(lane_at, lane_index);
-    for (int lane = 0; lane < 2; ++lane) {
-      if (lane_at[lane] < 0) continue;
-      const auto k = static_cast<std::size_t>(lane_at[lane]);
-      if (lane_value[lane] < best || (lane_value[lane] == best && k < best_i))
-        best = lane_value[lane], best_i = k;
+    const __m128d step = _mm_set1_pd(2.0 * kPackets);
+    for (; i + 2 * kPackets <= n; i += 2 * kPackets) {
+      for (int p = 0; p < kPackets; ++p) {
+        const __m128d x = value.packet(i + 2 * static_cast<std::size_t>(p));
+        const __m128d smaller = _mm_cmplt_pd(x, lane_best[p]);
+        lane_best[p] = _mm_min_pd(x, lane_best[p]);  // x < best ? x : best
+        lane_index[p] = _mm_or_pd(_mm_and_pd(smaller, index[p]), _mm_andnot_pd(smaller, lane_index[p]));
+        index[p] = _mm_add_pd(index[p], step);
+      }
+    }
+    for (int p = 0; p < kPackets; ++p) {
+      double lane_value[2], lane_at[2];
+      _mm_storeu_pd(lane_value, lane_best[p]);
+      _mm_storeu_pd(lane_at, lane_index[p]);
+      for (int lane = 0; lane < 2; ++lane) {
+        if (lane_at[lane] < 0) continue;
+        const auto k = static_cast<std::size_t>(lane_at[lane]);
+        if (lane_value[lane] < best || (lane_value[lane] == best && k < best_i))
+          best = lane_value[lane], best_i = k;
+      }
     }
   }
 #endif
-  for (; i < n; ++i) {
+  for (; i < n; ++i) {  // (after every lane's index: only a smaller value wins)
     const double x = value(i);
     if (x < best) best = x, best_i = i;
   }
@@ -201,16 +211,18 @@ void extremes(const double* v, std::size_t n, double& smallest, double& largest)
   std::size_t i = 0;
   smallest = kInf, largest = -kInf;
 #if defined(__SSE2__)
-  __m128d lo = _mm_set1_pd(kInf), hi = _mm_set1_pd(-kInf);
-  for (; i + 2 <= n; i += 2) {
-    const __m128d x = _mm_loadu_pd(v + i);
-    lo = _mm_min_pd(x, lo);  // x < lo ? x : lo
-    hi = _mm_max_pd(x, hi);  // x > hi ? x : hi
+  __m128d lo[2] = {_mm_set1_pd(kInf), _mm_set1_pd(kInf)}, hi[2] = {_mm_set1_pd(-kInf), _mm_set1_pd(-kInf)};
+  for (; i + 4 <= n; i += 4) {
+    for (int p = 0; p < 2; ++p) {
+      const __m128d x = _mm_loadu_pd(v + i + 2 * static_cast<std::size_t>(p));
+      lo[p] = _mm_min_pd(x, lo[p]);  // x < lo ? x : lo
+      hi[p] = _mm_max_pd(x, hi[p]);  // x > hi ? x : hi
+    }
   }
-  double l[2], h[2];
-  _mm_storeu_pd(l, lo);
-  _mm_storeu_pd(h, hi);
-  smallest = std::min(l[0], l[1]), largest = std::max(h[0], h[1]);
+  double l[4], h[4];
+  _mm_storeu_pd(l, lo[0]), _mm_storeu_pd(l + 2, lo[1]);
+  _mm_storeu_pd(h, hi[0]), _mm_storeu_pd(h + 2, hi[1]);
+  for (int k = 0; k < 4; ++k) smallest = std::min(smallest, l[k]), largest = std::max(largest, h[k]);
 #endif
   for (; i < n; ++i) smallest = std::min(smallest, v[i]), largest = std::max(largest, v[i]);
 }
@@ -247,10 +259,31 @@ struct PackedCloud {
   const double* offset;
   const double* z;
   std::size_t n;
+  // Optional (uniform sections): each point's lower bound of its distance to the bank's solid hull, which
+  // holds every corner, so also of its distance to a corner; and a point likely near the corner.
+  const double* lower = nullptr;
+  std::size_t guess = 0;
   Eigen::Vector2d operator[](std::size_t k) const { return Eigen::Vector2d(sign * offset[k], z[k]); }
   std::size_t nearest(const Eigen::Vector2d& c) const {
-    const std::size_t a = first_minimum(n, SquaredDistance{sign, c.x(), c.y(), offset, z});
-    return a < n ? a : 0;
+    const SquaredDistance value{sign, c.x(), c.y(), offset, z};
+    double best = lower ? value(guess) : kInf;
+    if (!(best < kInf)) {
+      const std::size_t a = first_minimum(n, value);
+      return a < n ? a : 0;
+    }
+    // From the guess, each point in order whose bound does not rule it out (a bound beyond the best distance
+    // by more than the round-off: that point is farther), the first of equals.
+    std::size_t a = guess;
+    double reach = std::sqrt(best) * (1 + 1e-9) + 1e-9;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (lower[k] > reach) continue;
+      const double d2 = value(k);
+      if (d2 < best || (d2 == best && k < a)) {
+        best = d2, a = k;
+        reach = std::sqrt(best) * (1 + 1e-9) + 1e-9;
+      }
+    }
+    return a;
   }
   std::size_t support(const Eigen::Vector2d& d, double& h) const {
     const NegatedSupport value{sign, d.x(), d.y(), offset, z};
@@ -571,7 +604,7 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
   double* const lower = lower_bound_.data();
   // The points' section coordinates (w, z), w = sign offset the outward distance from the axis, and their
   // box.
-  const PackedCloud silhouette{sign, offset, z, n};
+  PackedCloud silhouette{sign, offset, z, n};
   double offset_min = 0, offset_max = 0, z_min = 0, z_max = 0;
   extremes(offset, n, offset_min, offset_max);
   extremes(z, n, z_min, z_max);
@@ -661,7 +694,9 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
   result.surface_offset_m = sign * best_surface.x();
   result.surface_z_m = best_surface.y();
 
-  // The bank's convex corners against the hull's silhouette in the section plane.
+  // The bank's convex corners against the hull's silhouette in the section plane (a uniform section's
+  // bounds prune the search for the nearest point, from the bank's).
+  if (uniform_) silhouette.lower = lower, silhouette.guess = best_i;
   for (const Eigen::Vector2d& c : bank.corners) {
     const double dw = std::max({w_min - c.x(), c.x() - w_max, 0.0});
     const double dz = std::max({z_min - c.y(), c.y() - z_max, 0.0});
