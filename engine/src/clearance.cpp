@@ -59,6 +59,22 @@ void convex_hull(const std::vector<Eigen::Vector2d>& pts, std::vector<std::size_
   out.resize(k - 1);
 }
 
+// A point c inside the convex hull of q (a bank corner inside the silhouette: a contact, rare): minus its
+// distance to the hull's boundary, at the boundary point (1 - t) q[i] + t q[j].
+double depth_in_hull(const Eigen::Vector2d& c, const std::vector<Eigen::Vector2d>& q, std::size_t& i,
+                     std::size_t& j, double& t) {
+  static thread_local std::vector<std::size_t> order, hull;
+  convex_hull(q, order, hull);
+  double d = kInf;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const std::size_t a = hull[k], b = hull[(k + 1) % hull.size()];
+    const double u = segment_parameter(c, q[a], q[b]);
+    const double e = (q[a] + u * (q[b] - q[a]) - c).norm();
+    if (e < d) d = e, i = a, j = b, t = u;
+  }
+  return -d;
+}
+
 // The first index i in [0, n) of the smallest value(i) below +infinity, NaNs skipped, and n if there is none:
 // what a loop keeping each strictly smaller value finds. On SSE2, value.packet(i) gives the values of i and
 // i + 1 (the same bits as value(i), value(i + 1)); two lanes each keep the first of their own smallest, then
@@ -709,16 +725,7 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
     double t = near.t;
     if (near.inside) {
       for (std::size_t k = 0; k < n; ++k) section_[k] = silhouette[k];
-      static thread_local std::vector<std::size_t> order, hull;
-      convex_hull(section_, order, hull);
-      d = kInf;
-      for (std::size_t k = 0; k < hull.size(); ++k) {
-        const std::size_t a = hull[k], b = hull[(k + 1) % hull.size()];
-        const double u = segment_parameter(c, section_[a], section_[b]);
-        const double e = (section_[a] + u * (section_[b] - section_[a]) - c).norm();
-        if (e < d) d = e, i = a, j = b, t = u;
-      }
-      d = -d;
+      d = depth_in_hull(c, section_, i, j, t);
     }
     {
       const Eigen::Vector2d hull_point = (1 - t) * silhouette[i] + t * silhouette[j];
@@ -856,18 +863,7 @@ ShipClearance ClearanceProbe::measure_reference(const Eigen::Vector3d& g_m, cons
       double d = near.distance_m;
       std::size_t i = near.i, j = near.j;
       double t = near.t;
-      if (near.inside) {
-        static thread_local std::vector<std::size_t> order, hull;
-        convex_hull(section, order, hull);
-        d = kInf;
-        for (std::size_t k = 0; k < hull.size(); ++k) {
-          const std::size_t a = hull[k], b = hull[(k + 1) % hull.size()];
-          const double u = segment_parameter(c, section[a], section[b]);
-          const double e = (section[a] + u * (section[b] - section[a]) - c).norm();
-          if (e < d) d = e, i = a, j = b, t = u;
-        }
-        d = -d;
-      }
+      if (near.inside) d = depth_in_hull(c, section, i, j, t);
       {
         const Eigen::Vector2d hull_point = (1 - t) * section[i] + t * section[j];
         const bool keel = points_B_m_[i].z() == keel_z_B_m_ && points_B_m_[j].z() == keel_z_B_m_;
