@@ -173,7 +173,7 @@ TEST(Clearance, AContactNeverComesWithAPositiveClearanceAndTheFlareTouchesFirst)
 // measure() packs the points' coordinates, leaves out planes and points that cannot change the result and
 // computes stations only where they are reported; measure_reference() is the plain loop over points. Their
 // results must be the same bits, over poses in and beside the banks, upright (ties between points) and
-// heeled, in uniform, sloped, platform, varying and curved canals.
+// heeled, in uniform, sloped, platform, surveyed, varying and curved canals.
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 ::testing::AssertionResult same_surface(const engine::SurfaceClearance& a,
                                         const engine::SurfaceClearance& b) {
@@ -213,6 +213,16 @@ TEST(Clearance, PackedMeasurementGivesTheReferencesBits) {
   varying.stations.push_back(
       {2500.0, hydro::CrossSection{16, hydro::sloped_bank(45, 3, 16, 5), hydro::vertical_bank(70, 16, 5)}});
   canals.emplace_back("varying section", varying);
+  // A surveyed bank rounded into the water (a quadratic curve of 13 points): its solid's hull has more planes
+  // than measure() leaves out among (the plain bound loop).
+  engine::CanalConfig surveyed = walls;
+  hydro::BankProfile rounded;
+  for (int k = 0; k <= 12; ++k) {
+    const double t = k / 12.0;
+    rounded.points_m.emplace_back(40 + 30 * t * t, 20 * (1 - t) * (1 - t) - 8 * t * (1 - t) - 4 * t * t);
+  }
+  surveyed.stations.push_back({0.0, hydro::CrossSection{20, hydro::vertical_bank(60, 20, 4), rounded}});
+  canals.emplace_back("surveyed rounded bank", surveyed);
   engine::CanalConfig bend = walls;
   bend.length_m = 0;
   bend.segments.push_back(engine::CanalSegment::straight(800));
