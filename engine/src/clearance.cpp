@@ -77,9 +77,9 @@ double depth_in_hull(const Eigen::Vector2d& c, const std::vector<Eigen::Vector2d
 
 // The first index i in [0, n) of the smallest value(i) below +infinity, NaNs skipped, and n if there is none:
 // what a loop keeping each strictly smaller value finds. On SSE2, value.packet(i) gives the values of i and
-// i + 1 (the same bits as value(i), value(i + 1)); two lanes each keep the first of their own smallest, then
-// the smaller of the two wins (the lower index of equals) and value(i) the odd last one. (Eigen 3.4's
-// minCoeff(&index) is a scalar loop.)
+// i + 1 (the same bits as value(i), value(i + 1)); eight lanes each keep the first of their own smallest,
+// then the smallest wins (the lower index of equals) and value(i) the last few. (Eigen 3.4's minCoeff(&index)
+// is a scalar loop.)
 template <class Value>
 std::size_t first_minimum(std::size_t n, const Value& value) {
   std::size_t i = 0, best_i = n;
@@ -451,6 +451,15 @@ double ClearanceProbe::bank_distance(const Bank& bank, BankSide side, double sta
   return inside ? -d : d;
 }
 
+double ClearanceProbe::margin_along(bool keel, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                    double d) const {
+  if (!keel) return margin_m_;
+  const Eigen::Vector2d u = to - from;
+  const double length = u.norm();
+  const double u_z = length > 0 ? (d < 0 ? -1.0 : 1.0) * u.y() / length : 0.0;
+  return margin_m_ * (1.0 - std::max(0.0, u_z));
+}
+
 bool ClearanceProbe::affine_at(const CanalLocation& g_location) const {
   const CanalGeometry& canal = *canal_;
   const std::size_t seg = g_location.segment;
@@ -571,6 +580,8 @@ ShipClearance ClearanceProbe::measure(const Eigen::Vector3d& g_m, const Eigen::M
     }
   }
 
+  const AxisFrame* const f = frame ? &*frame : nullptr;  // null: station_m_ holds every station
+
   // 2. The bed: the lowest point over the local depth (the first of equals).
   if (which[2]) {
     const double uniform_depth = uniform_ ? canal.depth_m(s_g) : 0.0;
@@ -587,29 +598,32 @@ ShipClearance ClearanceProbe::measure(const Eigen::Vector3d& g_m, const Eigen::M
       const double depth = uniform_ ? uniform_depth : canal.depth_m(station[i]);
       bed.distance_m = depth - z[i];
       bed.hull_point_B_m = points_B_m_[i];
-      bed.surface_station_m = station_of(frame ? &*frame : nullptr, i);
+      bed.surface_station_m = station_of(f, i);
       bed.surface_offset_m = offset[i];
       bed.surface_z_m = depth;
     }
   }
 
-  // 3. Each bank.
+  // 3. Each bank, with the points' box of offset and z (one for both sides).
+  if (!which[0] && !which[1]) return out;
+  PointsBox box;
+  extremes(offset, n, box.offset_min_m, box.offset_max_m);
+  extremes(z, n, box.z_min_m, box.z_max_m);
   for (int side_index = 0; side_index < 2; ++side_index) {
     if (!which[static_cast<std::size_t>(side_index)]) continue;
     const BankSide side = side_index == 0 ? BankSide::port : BankSide::starboard;
+    SurfaceClearance& result = out.surface(static_cast<std::size_t>(side_index));
     if (uniform_) {
-      measure_bank(side_index, banks_[static_cast<std::size_t>(side_index)], s_g, frame ? &*frame : nullptr,
-                   out.surface(static_cast<std::size_t>(side_index)));
+      measure_bank(side_index, banks_[static_cast<std::size_t>(side_index)], s_g, f, box, result);
     } else {
-      measure_bank(side_index, bank_at(side, s_g), s_g, frame ? &*frame : nullptr,
-                   out.surface(static_cast<std::size_t>(side_index)));
+      measure_bank(side_index, bank_at(side, s_g), s_g, f, box, result);
     }
   }
   return out;
 }
 
 void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, const AxisFrame* frame,
-                                  SurfaceClearance& result) const {
+                                  const PointsBox& box, SurfaceClearance& result) const {
   const CanalGeometry& canal = *canal_;
   const std::size_t n = points_B_m_.size();
   const BankSide side = side_index == 0 ? BankSide::port : BankSide::starboard;
@@ -621,10 +635,9 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
   // The points' section coordinates (w, z), w = sign offset the outward distance from the axis, and their
   // box.
   PackedCloud silhouette{sign, offset, z, n};
-  double offset_min = 0, offset_max = 0, z_min = 0, z_max = 0;
-  extremes(offset, n, offset_min, offset_max);
-  extremes(z, n, z_min, z_max);
-  const double w_min = sign > 0 ? offset_min : -offset_max, w_max = sign > 0 ? offset_max : -offset_min;
+  const double w_min = sign > 0 ? box.offset_min_m : -box.offset_max_m;
+  const double w_max = sign > 0 ? box.offset_max_m : -box.offset_min_m;
+  const double z_min = box.z_min_m, z_max = box.z_max_m;
 
   // Each point's lower bound (BankLowerBound), and the point of the smallest, measured first. A plane whose
   // largest value on the points' box lies below another's smallest (by more than the values' round-off) is
@@ -632,9 +645,9 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
   std::size_t first = 0;
   if (uniform_) {
     const std::vector<Eigen::Vector3d>& planes = bank.hull_planes;
-    std::array<Eigen::Vector3d, BankLowerBound::kMaxPlanes> kept;
-    std::size_t kept_count = 0;
-    if (planes.size() <= kept.size()) {
+    if (planes.size() <= BankLowerBound::kMaxPlanes) {
+      std::array<Eigen::Vector3d, BankLowerBound::kMaxPlanes> kept;
+      std::size_t kept_count = 0;
       std::array<double, BankLowerBound::kMaxPlanes> lo{}, hi{};
       double largest_lo = -kInf;
       for (std::size_t k = 0; k < planes.size(); ++k) {
@@ -650,8 +663,6 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
       }
       for (std::size_t k = 0; k < planes.size(); ++k)
         if (!(hi[k] < largest_lo)) kept[kept_count++] = planes[k];
-    }
-    if (planes.size() <= kept.size()) {
       first = first_minimum(n, BankLowerBound(sign, kept.data(), kept_count, offset, z, lower));
     } else {  // more planes than the packed bound holds: the plain loop
       for (std::size_t i = 0; i < n; ++i) {
@@ -666,15 +677,6 @@ void ClearanceProbe::measure_bank(int side_index, const Bank& bank, double s_g, 
   } else {
     for (std::size_t i = 0; i < n; ++i) lower[i] = -kInf;
   }
-  // Distances between the collision surfaces: less the hull's margin along the direction from the hull to the
-  // bank (a raised keel point's is smaller towards a surface below it).
-  const auto margin_along = [&](bool keel, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double d) {
-    if (!keel) return margin_m_;
-    const Eigen::Vector2d u = to - from;
-    const double length = u.norm();
-    const double u_z = length > 0 ? (d < 0 ? -1.0 : 1.0) * u.y() / length : 0.0;
-    return margin_m_ * (1.0 - std::max(0.0, u_z));
-  };
   double best = kInf;
   std::size_t best_i = first;
   Eigen::Vector2d best_surface = Eigen::Vector2d::Zero();
@@ -823,16 +825,6 @@ ShipClearance ClearanceProbe::measure_reference(const Eigen::Vector3d& g_m, cons
       if (uniform_ && v <= 0.0) lower[i] = v = -kInf;
       if (v < first_bound) first_bound = v, first = i;
     }
-    // Distances between the collision surfaces: less the hull's margin along the direction from the hull to
-    // the bank (a raised keel point's is smaller towards a surface below it).
-    const auto margin_along = [&](bool keel, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                                  double d) {
-      if (!keel) return margin_m_;
-      const Eigen::Vector2d u = to - from;
-      const double length = u.norm();
-      const double u_z = length > 0 ? (d < 0 ? -1.0 : 1.0) * u.y() / length : 0.0;
-      return margin_m_ * (1.0 - std::max(0.0, u_z));
-    };
     double best = kInf;
     std::size_t best_i = first;
     Eigen::Vector2d best_surface = Eigen::Vector2d::Zero();

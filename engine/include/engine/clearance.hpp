@@ -92,10 +92,18 @@ class ClearanceProbe {
   // A straight segment's frame about G (clearance.cpp): a point's station, offset and z from its body
   // coordinates.
   struct AxisFrame;
+  // The smallest and largest offset and z (m) of the points in the scratch arrays.
+  struct PointsBox {
+    double offset_min_m = 0, offset_max_m = 0, z_min_m = 0, z_max_m = 0;
+  };
   // One bank's clearance from the points' coordinates in the scratch arrays (measure()). frame: where the
   // stations were not computed (null: station_m_ holds them).
   void measure_bank(int side_index, const Bank& bank, double s_g, const AxisFrame* frame,
-                    SurfaceClearance& result) const;
+                    const PointsBox& box, SurfaceClearance& result) const;
+  // A bank distance's margin: the hull's collision margin along the direction from the hull point `from` to
+  // the surface point `to` (d: the distance, negative inside); a raised keel point's is smaller towards a
+  // surface below it (1 - u_z of it, z down).
+  double margin_along(bool keel, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double d) const;
   double station_of(const AxisFrame* frame, std::size_t i) const;
 
   const CanalGeometry* canal_;
